@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.25)
+project(floes VERSION 0.1.0 DESCRIPTION "Discrete-element sea ice for climate models" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(FLOES_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
+option(FLOES_WITH_MPI "Build with MPI domain decomposition when MPI is found" ON)
+option(FLOES_BUILD_TESTS "Build the test suite" ON)
+option(FLOES_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(FloesHelpers)
+
+find_package(yaml-cpp CONFIG REQUIRED)
+find_package(Eigen3 3.3 CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(netCDF CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+if(FLOES_WITH_MPI)
+  find_package(MPI COMPONENTS C CXX)
+endif()
+if(FLOES_BUILD_TESTS)
+  find_package(GTest CONFIG REQUIRED)
+  enable_testing()
+endif()
+if(FLOES_BUILD_BENCH)
+  find_package(benchmark CONFIG REQUIRED)
+endif()
+
+# Warnings and portable optimisation flags shared by every floes target.
+add_library(floes_options INTERFACE)
+target_compile_options(floes_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+if(FLOES_NATIVE)
+  target_compile_options(floes_options INTERFACE -march=native)
+endif()
+target_include_directories(floes_options INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_compile_definitions(floes_options INTERFACE
+  FLOES_VERSION="${PROJECT_VERSION}"
+  FLOES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Modules, in dependency order (ARCHITECTURE.md: an arrow only points down this list).
+foreach(module core elements neighbors grid contact bonds forcing thermo remap parallel model io driver)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt")
+    add_subdirectory(src/${module})
+  endif()
+endforeach()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/coupler/CMakeLists.txt")
+  add_subdirectory(coupler)
+endif()
+
+if(FLOES_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

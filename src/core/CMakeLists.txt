@@ -1,0 +1,3 @@
+floes_add_module(core
+  SOURCES config.cpp units.cpp log.cpp
+  PUBLIC_LIBS yaml-cpp udunits2)

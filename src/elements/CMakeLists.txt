@@ -1,0 +1,3 @@
+floes_add_module(elements
+  SOURCES element_store.cpp
+  DEPS floes_core)

@@ -1,0 +1,13 @@
+# Every folder below tests/{unit,physics,regression,bench} with a CMakeLists.txt is a test group.
+foreach(kind unit physics regression bench)
+  file(GLOB groups LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*")
+  list(SORT groups)
+  foreach(group ${groups})
+    if(IS_DIRECTORY "${group}" AND EXISTS "${group}/CMakeLists.txt")
+      add_subdirectory("${group}")
+    endif()
+  endforeach()
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${kind}/CMakeLists.txt")
+    add_subdirectory(${kind})
+  endif()
+endforeach()
