@@ -1,0 +1,3 @@
+floes_add_module(forcing
+  SOURCES external_forces.cpp velocity_fields.cpp
+  DEPS floes_core)
