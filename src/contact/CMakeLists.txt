@@ -1,0 +1,4 @@
+floes_add_module(contact
+  SOURCES
+    hooke.cpp
+  DEPS floes_neighbors floes_elements floes_core)

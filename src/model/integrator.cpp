@@ -1,0 +1,144 @@
+#include "model/integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace floes {
+
+void InverseMass::update(const ElementStore& e) {
+  const std::size_t n = e.size();
+  inv_mass.resize(n);
+  inv_inertia.resize(n);
+  mobile.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool mob = !e.is_fixed(k);
+    mobile[k] = mob ? 1.0 : 0.0;
+    inv_mass[k] = mob ? 1.0 / e.mass[k] : 0.0;
+    inv_inertia[k] = mob ? 1.0 / e.inertia[k] : 0.0;
+  }
+}
+
+namespace {
+void check(const ElementStore& e, const InverseMass& inv) {
+  if (inv.size() != e.size()) {
+    throw std::logic_error("InverseMass is stale: call update() after the element set changed");
+  }
+}
+
+// Wrap one coordinate that left [lo, lo + L) by less than one period.
+inline double wrap_once(double x, double lo, double hi, double length) {
+  x += x < lo ? length : 0.0;
+  x -= x >= hi ? length : 0.0;
+  return x;
+}
+
+template <bool kWrapX, bool kWrapY, bool kKick>
+double kick_drift_loop(ElementStore& e, const InverseMass& inv, const Domain& d, double dtk,
+                       double dtd) {
+  const std::size_t n = e.size();
+  double* __restrict x = e.x.data();
+  double* __restrict y = e.y.data();
+  double* __restrict vx = e.vx.data();
+  double* __restrict vy = e.vy.data();
+  double* __restrict th = e.theta.data();
+  double* __restrict om = e.omega.data();
+  double* __restrict fx = e.fx.data();
+  double* __restrict fy = e.fy.data();
+  double* __restrict tq = e.torque.data();
+  const double* __restrict im = inv.inv_mass.data();
+  const double* __restrict ii = inv.inv_inertia.data();
+  const double* __restrict mob = inv.mobile.data();
+  const double lx = d.length_x(), ly = d.length_y();
+  double v2max = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    double u = vx[k], v = vy[k], w = om[k];
+    if constexpr (kKick) {
+      u = mob[k] * u + dtk * im[k] * fx[k];
+      v = mob[k] * v + dtk * im[k] * fy[k];
+      w = mob[k] * w + dtk * ii[k] * tq[k];
+      vx[k] = u;
+      vy[k] = v;
+      om[k] = w;
+      fx[k] = 0.0;
+      fy[k] = 0.0;
+      tq[k] = 0.0;
+    } else {
+      u *= mob[k];
+      v *= mob[k];
+      w *= mob[k];
+    }
+    double xn = x[k] + dtd * u, yn = y[k] + dtd * v;
+    if constexpr (kWrapX) xn = wrap_once(xn, d.xmin, d.xmax, lx);
+    if constexpr (kWrapY) yn = wrap_once(yn, d.ymin, d.ymax, ly);
+    x[k] = xn;
+    y[k] = yn;
+    th[k] += dtd * w;
+    v2max = std::max(v2max, u * u + v * v);
+  }
+  return dtd * std::sqrt(v2max);
+}
+
+template <bool kKick>
+double dispatch(ElementStore& e, const InverseMass& inv, const Domain& d, double dtk,
+                double dtd) {
+  if (d.periodic_x && d.periodic_y) return kick_drift_loop<true, true, kKick>(e, inv, d, dtk, dtd);
+  if (d.periodic_x) return kick_drift_loop<true, false, kKick>(e, inv, d, dtk, dtd);
+  if (d.periodic_y) return kick_drift_loop<false, true, kKick>(e, inv, d, dtk, dtd);
+  return kick_drift_loop<false, false, kKick>(e, inv, d, dtk, dtd);
+}
+}  // namespace
+
+void half_kick_explicit(ElementStore& e, const InverseMass& inv, double dt_half) {
+  check(e, inv);
+  const std::size_t n = e.size();
+  double* __restrict vx = e.vx.data();
+  double* __restrict vy = e.vy.data();
+  double* __restrict om = e.omega.data();
+  const double* __restrict fx = e.fx.data();
+  const double* __restrict fy = e.fy.data();
+  const double* __restrict tq = e.torque.data();
+  const double* __restrict im = inv.inv_mass.data();
+  const double* __restrict ii = inv.inv_inertia.data();
+  const double* __restrict mob = inv.mobile.data();
+  for (std::size_t k = 0; k < n; ++k) {
+    vx[k] = mob[k] * vx[k] + dt_half * im[k] * fx[k];
+    vy[k] = mob[k] * vy[k] + dt_half * im[k] * fy[k];
+    om[k] = mob[k] * om[k] + dt_half * ii[k] * tq[k];
+  }
+}
+
+void half_kick_explicit(ElementStore& e, double dt_half) {
+  InverseMass inv;
+  inv.update(e);
+  half_kick_explicit(e, inv, dt_half);
+}
+
+double drift(ElementStore& e, const InverseMass& inv, const Domain& d, double dt) {
+  check(e, inv);
+  return dispatch<false>(e, inv, d, 0.0, dt);
+}
+
+double drift(ElementStore& e, const Domain& d, double dt) {
+  InverseMass inv;
+  inv.update(e);
+  return drift(e, inv, d, dt);
+}
+
+double kick_drift(ElementStore& e, const InverseMass& inv, const Domain& d, double dt_kick,
+                  double dt_drift) {
+  check(e, inv);
+  return dispatch<true>(e, inv, d, dt_kick, dt_drift);
+}
+
+double kinetic_energy(const ElementStore& e) {
+  double ke = 0.0;
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    if (e.is_fixed(k)) continue;
+    ke += 0.5 * e.mass[k] * (e.vx[k] * e.vx[k] + e.vy[k] * e.vy[k]) +
+          0.5 * e.inertia[k] * e.omega[k] * e.omega[k];
+  }
+  return ke;
+}
+
+}  // namespace floes

@@ -1,0 +1,47 @@
+#pragma once
+// Explicit velocity-Verlet pieces for lab scenes (PHYSICS §2 without drag and Coriolis):
+//   half kick  v += (dt/2) F / m,  omega += (dt/2) torque / I
+//   drift      x += dt v,          theta += dt omega,  periodic positions wrapped
+// Fixed elements never move: their inverse mass and inertia are 0 and a mobility mask of 0
+// multiplies their velocity, so the loops carry no per-element branch.
+// One sub-step is  half_kick, drift, (forces), half_kick.  kick_drift fuses the second half
+// kick of one sub-step with the first half kick and the drift of the next (leapfrog form of
+// the same scheme: identical positions and mid-step velocities).
+#include <vector>
+
+#include "core/domain.hpp"
+#include "elements/element_store.hpp"
+
+namespace floes {
+
+/// Per-element 1/m, 1/I and mobility (1 mobile, 0 fixed), refreshed after any change of
+/// mass, inertia, kind or element order (reorder, add, remove).
+struct InverseMass {
+  std::vector<double> inv_mass;     // kg-1, 0 for fixed
+  std::vector<double> inv_inertia;  // kg-1 m-2, 0 for fixed
+  std::vector<double> mobile;       // 1 or 0
+  void update(const ElementStore& elements);
+  std::size_t size() const { return mobile.size(); }
+};
+
+/// v += dt_half F / m, omega += dt_half torque / I (fixed: velocities set to 0).
+void half_kick_explicit(ElementStore& elements, const InverseMass& inv, double dt_half);
+/// Same, deriving the inverse masses on the fly (convenient, slower).
+void half_kick_explicit(ElementStore& elements, double dt_half);
+
+/// x += dt v, theta += dt omega for mobile elements; positions wrapped into the domain along
+/// periodic directions. Returns dt * max |v| (m), a bound on any element's displacement, for
+/// NeighborList::needs_rebuild.
+double drift(ElementStore& elements, const Domain& domain, double dt);
+double drift(ElementStore& elements, const InverseMass& inv, const Domain& domain, double dt);
+
+/// Fused: v += dt_kick F / m, omega += dt_kick torque / I, then x += dt_drift v,
+/// theta += dt_drift omega, wrap; F, torque are then cleared for the next force pass.
+/// Returns dt_drift * max |v| (m).
+double kick_drift(ElementStore& elements, const InverseMass& inv, const Domain& domain,
+                  double dt_kick, double dt_drift);
+
+/// Translational plus rotational kinetic energy of the mobile elements, J.
+double kinetic_energy(const ElementStore& elements);
+
+}  // namespace floes

@@ -1,0 +1,77 @@
+#pragma once
+// Cell list + Verlet half pair list with skin (ARCHITECTURE "Data", issue 2).
+//
+// A pair (a, b) is listed when |x_a - x_b| < r_a + r_b + skin (nearest periodic image), so
+// the list stays complete while no element has moved more than skin / 2 since the build:
+// two elements then approach by at most skin. Fixed-fixed pairs are never listed.
+//
+// Layout of the PairList produced here:
+//  * each pair is oriented by global id: id[i[k]] < id[j[k]] (the canonical order of
+//    ARCHITECTURE "Parallelism"), the image shift is added to x_j, y_j;
+//  * pairs are grouped by i in ascending local index (CSR: pairs of element e are
+//    k in [offset[e], offset[e+1]));
+//  * at each build the elements are first reordered along a Morton (Z-order) curve of their
+//    cell so that neighbors are near in memory; the permutation is applied to every field of
+//    the ElementStore through ElementStore::reorder and is returned to the caller.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/domain.hpp"
+#include "elements/element_store.hpp"
+#include "neighbors/pair_list.hpp"
+
+namespace floes {
+
+struct NeighborParams {
+  double skin = 0.0;     // Verlet skin added to r_i + r_j, m (> 0)
+  bool reorder = true;   // reorder elements along a Morton curve at each build
+};
+
+class NeighborList {
+ public:
+  explicit NeighborList(NeighborParams params = {});
+
+  /// Reorder the elements (if params.reorder) and rebuild the pair list.
+  /// Returns the permutation applied to the store (new element k = old element perm[k]);
+  /// the identity when reorder is off. Throws floes::Error when a periodic length is shorter
+  /// than twice the largest cutoff (the nearest image would not be unique).
+  const std::vector<std::size_t>& build(ElementStore& elements, const Domain& domain);
+
+  /// True only when some element moved more than skin / 2 since the last build (exact test on
+  /// the stored build positions, minimum image in periodic directions). Also true before the
+  /// first build and when the element count changed.
+  bool needs_rebuild(const ElementStore& elements, const Domain& domain) const;
+
+  /// Same answer, cheaper: the caller states that no element moved more than
+  /// step_displacement (m) since the previous call (e.g. dt * max |v| from the drift). The
+  /// bounds are summed and the exact test runs only once their sum exceeds skin / 2.
+  bool needs_rebuild(const ElementStore& elements, const Domain& domain,
+                     double step_displacement);
+
+  const PairList& pairs() const { return pairs_; }
+  const NeighborParams& params() const { return params_; }
+  /// Number of builds so far.
+  std::size_t builds() const { return builds_; }
+  /// The permutation of the last build (new k = old perm[k]).
+  const std::vector<std::size_t>& permutation() const { return perm_; }
+
+ private:
+  double max_displacement2(const ElementStore& elements, const Domain& domain) const;
+
+  NeighborParams params_;
+  PairList pairs_;
+  std::vector<double> x0_, y0_;  // positions at the last build
+  std::vector<std::size_t> perm_;
+  double bound_ = 0.0;           // summed displacement bound since the last exact test, m
+  std::size_t builds_ = 0;
+  bool built_ = false;
+};
+
+/// All pairs within r_i + r_j + skin by an O(N^2) search, as (lower id, higher id) sorted;
+/// for tests of the cell list.
+std::vector<std::pair<std::int64_t, std::int64_t>> brute_force_pairs(const ElementStore& elements,
+                                                                     const Domain& domain,
+                                                                     double skin);
+
+}  // namespace floes
