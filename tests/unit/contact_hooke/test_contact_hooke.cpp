@@ -1,0 +1,225 @@
+// hooke kernel: the forces of gran/hooke/history written out by hand for single pairs, the
+// Coulomb cap, torque signs, fixed partners, and momentum balance over a packing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "contact/hooke.hpp"
+#include "core/constants.hpp"
+#include "core/error.hpp"
+#include "neighbors/neighbor_list.hpp"
+
+namespace floes {
+namespace {
+
+HookePairState pair_at(double dx, double dy, double r_i = 1.0, double r_j = 1.0) {
+  HookePairState s{};
+  s.dx = dx;
+  s.dy = dy;
+  s.r_i = r_i;
+  s.r_j = r_j;
+  s.m_eff = 2.0;
+  return s;
+}
+
+TEST(HookeKernel, ElasticNormalForce) {
+  HookeParams p;
+  p.kn = 1000.0;
+  // i at the origin, j at (1.9, 0): overlap 0.1, n = (-1, 0), force on i = kn delta n.
+  const HookePairResult r = hooke_pair(p, pair_at(-1.9, 0.0), 1e-3);
+  EXPECT_NEAR(r.fx, -100.0, 1e-12 * 100.0);
+  EXPECT_DOUBLE_EQ(r.fy, 0.0);
+  EXPECT_EQ(r.torque_i, 0.0);
+}
+
+TEST(HookeKernel, NormalDamping) {
+  HookeParams p;
+  p.kn = 1000.0;
+  p.gamma_n = 30.0;
+  HookePairState s = pair_at(0.0, 1.5);  // n = (0, 1), overlap 0.5
+  s.dvy = -0.7;                          // approaching, v_n = -0.7
+  const HookePairResult r = hooke_pair(p, s, 1e-3);
+  EXPECT_NEAR(r.fy, 1000.0 * 0.5 + 2.0 * 30.0 * 0.7, 1e-12);
+  EXPECT_NEAR(r.fx, 0.0, 1e-15);
+}
+
+TEST(HookeKernel, OutOfContactIsZeroAndResetsSpring) {
+  HookeParams p = HookeParams::lammps(1000.0, 10.0, 0.5);
+  HookePairState s = pair_at(2.0001, 0.0);
+  s.xi_x = 0.3;
+  s.xi_y = 0.2;
+  s.dvy = 1.0;
+  const HookePairResult r = hooke_pair(p, s, 1e-3);
+  EXPECT_EQ(r.fx, 0.0);
+  EXPECT_EQ(r.fy, 0.0);
+  EXPECT_EQ(r.xi_x, 0.0);
+  EXPECT_EQ(r.xi_y, 0.0);
+  EXPECT_EQ(r.torque_i, 0.0);
+  EXPECT_EQ(r.torque_j, 0.0);
+}
+
+TEST(HookeKernel, TangentialSpringStickAndTorque) {
+  // n = (1, 0) (j to the left of i). i slides up relative to j: v_t = (0, v).
+  HookeParams p;
+  p.kn = 1e4;
+  p.kt = 2e3;
+  p.gamma_t = 5.0;
+  p.mu = 10.0;  // no slip
+  HookePairState s = pair_at(1.98, 0.0, 1.2, 0.8);
+  s.dvy = 0.4;
+  s.xi_y = 1e-3;
+  const double dt = 1e-3;
+  const HookePairResult r = hooke_pair(p, s, dt);
+  const double xi = 1e-3 + 0.4 * dt;
+  EXPECT_NEAR(r.xi_y, xi, 1e-15);
+  EXPECT_NEAR(r.xi_x, 0.0, 1e-15);
+  const double ft = -(2e3 * xi + 2.0 * 5.0 * 0.4);
+  EXPECT_NEAR(r.fy, ft, 1e-12);
+  EXPECT_NEAR(r.fx, 1e4 * 0.02, 1e-9);
+  // F_t acts on i at its contact point -r_i n = (-1.2, 0): torque = (-1.2) * ft (z of r x F).
+  EXPECT_NEAR(r.torque_i, -1.2 * ft, 1e-12);
+  EXPECT_NEAR(r.torque_j, -0.8 * ft, 1e-12);
+}
+
+TEST(HookeKernel, RotationEntersContactVelocity) {
+  // Both discs spinning anticlockwise at w: the contact surfaces move oppositely, v_c is
+  // (r_i w_i + r_j w_j) (n_y, -n_x) = (0, -(r_i w_i + r_j w_j)) for n = (1, 0).
+  HookeParams p;
+  p.kn = 1e4;
+  p.kt = 1e3;
+  p.mu = 100.0;
+  HookePairState s = pair_at(1.9, 0.0);
+  s.omega_i = 2.0;
+  s.omega_j = 3.0;
+  const double dt = 1e-2;
+  const HookePairResult r = hooke_pair(p, s, dt);
+  EXPECT_NEAR(r.xi_y, -(2.0 + 3.0) * dt, 1e-15);
+  EXPECT_NEAR(r.fy, 1e3 * 5.0 * dt, 1e-12);
+  // The friction opposes the spin of both: torque_i < 0, torque_j < 0.
+  EXPECT_LT(r.torque_i, 0.0);
+  EXPECT_LT(r.torque_j, 0.0);
+}
+
+TEST(HookeKernel, CoulombCapAndSpringRescale) {
+  HookeParams p;
+  p.kn = 1e4;
+  p.kt = 5e3;
+  p.gamma_t = 20.0;
+  p.mu = 0.3;
+  HookePairState s = pair_at(0.0, -1.99);  // n = (0, -1), overlap 0.01 -> |F_n| = 100
+  s.dvx = 2.0;
+  s.xi_x = 0.05;
+  const double dt = 1e-3;
+  const HookePairResult r = hooke_pair(p, s, dt);
+  const double fn = 1e4 * 0.01;
+  EXPECT_NEAR(std::fabs(r.fx), 0.3 * fn, 1e-10);  // capped at mu |F_n|
+  EXPECT_LT(r.fx, 0.0);                            // opposes the slip
+  // The rescaled spring reproduces the capped force: -(kt xi + m gt v_t) = F_t.
+  EXPECT_NEAR(-(5e3 * r.xi_x + 2.0 * 20.0 * 2.0), r.fx, 1e-10);
+}
+
+TEST(HookeParams, FromDampingRatioAndLammpsDefaults) {
+  const HookeParams p = HookeParams::from_damping_ratio(1e5, 0.2, 0.5, 0.3);
+  EXPECT_NEAR(p.gamma_n, 2 * 0.2 * std::sqrt(1e5 / 0.5), 1e-9);
+  EXPECT_NEAR(p.kt, 2.0 / 7.0 * 1e5, 1e-9);
+  EXPECT_NEAR(p.gamma_t, 0.5 * p.gamma_n, 1e-12);
+  const HookeParams q = HookeParams::lammps(1e5, 50.0, 0.3, false);
+  EXPECT_EQ(q.gamma_t, 0.0);
+  EXPECT_THROW(HookeParams::from_damping_ratio(1e5, 1.2, 0.5, 0.3), ConfigError);
+  HookeParams bad;
+  bad.kn = -1;
+  EXPECT_THROW(HookeContact{bad}, ConfigError);
+}
+
+ElementStore packing(std::size_t n, const Domain& d, unsigned seed, double fixed_fraction) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> ux(d.xmin, d.xmax), uy(d.ymin, d.ymax), ur(0.4, 0.6),
+      uv(-1, 1), u01(0, 1);
+  ElementStore e;
+  for (std::size_t k = 0; k < n; ++k) {
+    ElementInit in;
+    in.x = ux(rng);
+    in.y = uy(rng);
+    in.radius = ur(rng);
+    in.ice_area = constants::kPi * in.radius * in.radius;
+    in.ice_volume = 0.5 * in.ice_area;
+    in.kind = u01(rng) < fixed_fraction ? ElementKind::Fixed : ElementKind::Mobile;
+    in.vx = in.kind == ElementKind::Fixed ? 0.0 : uv(rng);
+    in.vy = in.kind == ElementKind::Fixed ? 0.0 : uv(rng);
+    in.omega = in.kind == ElementKind::Fixed ? 0.0 : uv(rng);
+    e.add(in);
+  }
+  return e;
+}
+
+TEST(HookeContact, PairForcesBalanceOverAPacking) {
+  // Newton's third law pair by pair: the total force is zero to round-off.
+  Domain d{0, 25, 0, 25, true, true};
+  ElementStore e = packing(1500, d, 3, 0.0);
+  NeighborList nl({0.1, true});
+  nl.build(e, d);
+  HookeContact c(HookeParams::lammps(1e4, 5.0, 0.3));
+  c.on_rebuild(e, nl.pairs());
+  e.clear_forces();
+  for (int s = 0; s < 3; ++s) c.add_forces(e, nl.pairs(), d, 1e-3);
+  double sx = 0, sy = 0, scale = 0;
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    sx += e.fx[k];
+    sy += e.fy[k];
+    scale += std::fabs(e.fx[k]) + std::fabs(e.fy[k]);
+  }
+  EXPECT_GT(HookeContact::count_contacts(e, nl.pairs()), 500u);
+  EXPECT_LT(std::fabs(sx), 1e-12 * scale);
+  EXPECT_LT(std::fabs(sy), 1e-12 * scale);
+}
+
+TEST(HookeContact, MatchesKernelPairByPairWithFixedPartners) {
+  // The list loop gives exactly what the kernel gives for each pair, with m_eff of a fixed
+  // partner equal to the mobile element's mass.
+  Domain d{0, 20, 0, 20, true, false};
+  ElementStore e = packing(800, d, 5, 0.2);
+  NeighborList nl({0.1, true});
+  nl.build(e, d);
+  const HookeParams p = HookeParams::lammps(1e4, 5.0, 0.3);
+  HookeContact c(p);
+  c.on_rebuild(e, nl.pairs());
+  e.clear_forces();
+  c.add_forces(e, nl.pairs(), d, 1e-3);
+  std::vector<double> fx(e.size(), 0.0), fy(e.size(), 0.0), tq(e.size(), 0.0);
+  const PairList& pl = nl.pairs();
+  std::size_t with_fixed = 0;
+  for (std::size_t k = 0; k < pl.size(); ++k) {
+    const std::uint32_t i = pl.i[k], j = pl.j[k];
+    HookePairState s{};
+    s.dx = e.x[i] - e.x[j] - pl.shift_x[k];
+    s.dy = e.y[i] - e.y[j] - pl.shift_y[k];
+    s.dvx = e.vx[i] - e.vx[j];
+    s.dvy = e.vy[i] - e.vy[j];
+    s.r_i = e.radius[i];
+    s.r_j = e.radius[j];
+    s.omega_i = e.omega[i];
+    s.omega_j = e.omega[j];
+    s.m_eff = e.is_fixed(i)   ? e.mass[j]
+              : e.is_fixed(j) ? e.mass[i]
+                              : e.mass[i] * e.mass[j] / (e.mass[i] + e.mass[j]);
+    with_fixed += e.is_fixed(i) || e.is_fixed(j);
+    const HookePairResult r = hooke_pair(p, s, 1e-3);
+    fx[i] += r.fx;
+    fy[i] += r.fy;
+    tq[i] += r.torque_i;
+    fx[j] -= r.fx;
+    fy[j] -= r.fy;
+    tq[j] += r.torque_j;
+  }
+  EXPECT_GT(with_fixed, 50u);
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    const double tol = 1e-9 * (1.0 + std::fabs(fx[k]) + std::fabs(fy[k]));
+    ASSERT_NEAR(e.fx[k], fx[k], tol);
+    ASSERT_NEAR(e.fy[k], fy[k], tol);
+    ASSERT_NEAR(e.torque[k], tq[k], tol);
+  }
+}
+
+}  // namespace
+}  // namespace floes
