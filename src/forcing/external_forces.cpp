@@ -39,8 +39,8 @@ void half_kick_impl(const OceanDragParams& ocean, const KickArrays& k, double ta
     const double m = k.mass[i];
     const double mt = m * inv_tau;
     const double vx0 = k.vx[i], vy0 = k.vy[i];
-    double rx = mt * vx0 + k.fx[i];
-    double ry = mt * vy0 + k.fy[i];
+    double rx = mt * vx0 + (k.fx[i] + k.fx_ext[i]);
+    double ry = mt * vy0 + (k.fy[i] + k.fy_ext[i]);
     double m00 = mt, m01 = 0.0, m10 = 0.0, m11 = mt;
     if constexpr (kDrag) {
       const double du = k.uw[i] - vx0, dv = k.vw[i] - vy0;

@@ -44,8 +44,10 @@ struct KickArrays {
   const double* mass = nullptr;       // kg
   const double* inertia = nullptr;    // kg m2
   const double* area = nullptr;       // ice area A, m2
-  const double* fx = nullptr;         // explicit force (contacts, bonds, air, tilt), N
+  const double* fx = nullptr;         // explicit pair force (contacts, bonds), N
   const double* fy = nullptr;
+  const double* fx_ext = nullptr;     // explicit external force (air, tilt), N
+  const double* fy_ext = nullptr;
   const double* torque = nullptr;     // N m
   const double* uw = nullptr;         // ocean current, m s-1 (used when drag is on)
   const double* vw = nullptr;

@@ -2,3 +2,8 @@
 floes_add_module(integrator
   SOURCES integrator.cpp
   DEPS floes_elements floes_core)
+
+# The Model: owns state and components, advances one coupling step (ARCHITECTURE).
+floes_add_module(model
+  SOURCES model.cpp scene_setup.cpp
+  DEPS floes_integrator floes_contact floes_neighbors floes_forcing floes_remap floes_grid floes_elements floes_core)

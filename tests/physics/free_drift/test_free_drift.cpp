@@ -36,11 +36,11 @@ Drift simulate(double dt, double steps, double h, double lat) {
   std::uint8_t mobile = 1;
   AirDragParams air;
   OceanDragParams ocean;
-  double taux, tauy;
+  double taux, tauy, zero = 0.0;
   air_stress(air, 10.0, 0.0, taux, tauy);
   fx = taux * area;
   fy = tauy * area;
-  KickArrays k{1, &mass, &inertia, &area, &fx, &fy, &torque, &uw, &vw, &f, &mobile,
+  KickArrays k{1, &mass, &inertia, &area, &zero, &zero, &fx, &fy, &torque, &uw, &vw, &f, &mobile,
                &vx, &vy, &omega};
   for (int s = 0; s < steps; ++s) {
     half_kick(KickKind::DragCoriolis, ocean, k, 0.5 * dt);
@@ -77,10 +77,10 @@ TEST(FreeDrift, ThinIceUnderStrongWindStaysStable) {
   std::uint8_t mobile = 1;
   AirDragParams air;
   OceanDragParams ocean;
-  double taux, tauy;
+  double taux, tauy, zero = 0.0;
   air_stress(air, 40.0, 0.0, taux, tauy);
   double fx = taux * area, fy = tauy * area;
-  KickArrays k{1, &mass, &inertia, &area, &fx, &fy, &torque, &uw, &vw, &f, &mobile,
+  KickArrays k{1, &mass, &inertia, &area, &zero, &zero, &fx, &fy, &torque, &uw, &vw, &f, &mobile,
                &vx, &vy, &omega};
   for (int s = 0; s < 200; ++s) half_kick(KickKind::DragCoriolis, ocean, k, 1800.0);
   const Drift exact = analytic(taux, 917.0 * h, f, ocean.rho_water * ocean.c_water);

@@ -1,0 +1,65 @@
+# floes default scene — what `floes run` runs with no config file.
+#
+# An idealised basin about 1000 km across, with a coastline and an island, filled with 1.5 m
+# ice in 7.5 km elements. A cyclone (Mehlmann et al. 2021 box-test wind, peak ~11 m/s at
+# 100 km from its centre) crosses the basin diagonally over a clockwise gyre current.
+# Coast elements line the land; the ice converges, shears along the coast and opens leads
+# behind the storm. Four days, hourly coupling, 6-hourly mean history output.
+run:
+  name: "default: basin with an island under a moving cyclone"
+  start: 2000-03-01
+  calendar: noleap
+  duration: 4 day
+  coupling_interval: 1 hour
+  output_dir: output/default
+
+grid:                      # 50 x 50 cells of 20 km; plane projection labelled at 75 N
+  nx: 50
+  ny: 50
+  dx: 20 km
+  dy: 20 km
+  projection: plane
+  reference_latitude: 75
+  pole_x: 500 km
+  pole_y: 500 km
+  land: basin_island
+  basin:
+    radius: 470 km
+    island_radius: 70 km
+    island_x: 140 km        # offset from the basin centre
+    island_y: 60 km
+
+packing:
+  kind: hexagonal
+  radius: 7.5 km
+
+ice:
+  thickness: 1.5 m
+  snow_depth: 0.1 m
+
+coast:
+  layers: 1
+
+forcing:
+  wind:
+    kind: cyclone
+    center: [250 km, 250 km]
+    center_velocity: [51.2 km/day, 51.2 km/day]
+    speed_scale: 30 m/s
+    s0: 1e-5
+    decay_radius: 100 km
+    convergence_angle: 72
+  ocean:
+    kind: gyre
+    gyre_speed: 0.05 m/s
+
+dynamics:
+  coriolis: grid_latitude
+  cfl: 0.15
+
+contact:
+  model: hooke
+  hooke:
+    kn: 1e8 N/m
+    damping_ratio: 0.5
+    mu: 0.5

@@ -1,0 +1,37 @@
+#pragma once
+// The driver's output schedule: gridded history (SIMIP names, time means) and element
+// snapshots, written on the intervals of the output.* keys.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/calendar.hpp"
+
+namespace floes {
+
+class Schema;
+class Config;
+class Model;
+
+void declare_output_config(Schema& schema);
+
+class OutputSchedule {
+ public:
+  OutputSchedule(const Config& config, const Model& model, const std::string& out_dir,
+                 const DateTime& start, Calendar calendar);
+  ~OutputSchedule();
+  void begin(const Model& model);
+  /// After each coupling step of length dt (s).
+  void after_step(const Model& model, double dt);
+  /// Close and publish all files (renamed from their temporary names).
+  void finish(const Model& model);
+  /// Paths of the files written so far.
+  const std::vector<std::string>& files() const { return files_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::vector<std::string> files_;
+};
+
+}  // namespace floes

@@ -1,0 +1,111 @@
+#include "driver/run_loop.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "core/calendar.hpp"
+#include "core/config.hpp"
+#include "core/error.hpp"
+#include "driver/default_scene.hpp"
+#include "driver/output.hpp"
+#include "model/model.hpp"
+
+namespace floes {
+
+Schema build_schema() {
+  Schema s;
+  s.add_string("run.name", "floes scene", "title of the scene, written to the output files");
+  s.add_string("run.start", "2000-01-01", "start date, YYYY-MM-DD or YYYY-MM-DD HH:MM:SS");
+  s.add_choice("run.calendar", "noleap", {"standard", "noleap", "360_day"}, "model calendar (CF)");
+  s.add_double("run.duration", 5 * 86400.0, "s", 0.0, {}, "simulated time, e.g. '5 day'");
+  s.add_double("run.coupling_interval", 3600.0, "s", 1e-9, {},
+               "coupling interval: the thermodynamic step; dynamics sub-steps inside it");
+  s.add_string("run.output_dir", "output", "directory for output files (--out overrides)");
+  Model::declare_config(s);
+  declare_output_config(s);
+  return s;
+}
+
+const std::string& default_scene_yaml() {
+  static const std::string text = kDefaultSceneYaml;
+  return text;
+}
+
+namespace {
+
+std::string format_duration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "--:--:--";
+  const long s = static_cast<long>(seconds + 0.5);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buf;
+}
+
+}  // namespace
+
+int run_scene(const Config& cfg, const RunOptions& opt) {
+  using Clock = std::chrono::steady_clock;
+  const Calendar calendar = parse_calendar(cfg.get_string("run.calendar"));
+  DateTime start;
+  try {
+    start = parse_datetime(cfg.get_string("run.start"));
+  } catch (const Error& e) {
+    cfg.fail("run.start", e.what());
+  }
+  const double duration = cfg.get_double("run.duration");
+  const double dt = cfg.get_double("run.coupling_interval");
+  const double nsteps_real = duration / dt;
+  const long nsteps = std::lround(nsteps_real);
+  if (std::fabs(nsteps_real - nsteps) > 1e-9 * std::max(1.0, nsteps_real)) {
+    cfg.fail("run.duration", "must be a whole number of run.coupling_interval (" +
+                                 std::to_string(dt) + " s)");
+  }
+  const std::string out_dir = opt.out_dir.empty() ? cfg.get_string("run.output_dir") : opt.out_dir;
+
+  const auto t_setup = Clock::now();
+  Model model(cfg);
+  std::filesystem::create_directories(out_dir);
+  OutputSchedule output(cfg, model, out_dir, start, calendar);
+  output.begin(model);
+
+  const bool tty = opt.progress && isatty(STDERR_FILENO);
+  const auto t0 = Clock::now();
+  auto last_print = t0;
+  for (long step = 0; step < nsteps; ++step) {
+    model.advance(dt);
+    output.after_step(model, dt);
+    const auto now = Clock::now();
+    if (tty && (now - last_print > std::chrono::milliseconds(250) || step + 1 == nsteps)) {
+      last_print = now;
+      const double wall = std::chrono::duration<double>(now - t0).count();
+      const double done = static_cast<double>(step + 1) / nsteps;
+      const double sypd = model.time() / seconds_per_year(calendar) / (wall / 86400.0);
+      std::fprintf(stderr, "\r%s  %5.1f %%  %8.2f SYPD  ETA %s   ",
+                   format_datetime(add_seconds(start, model.time(), calendar)).c_str(),
+                   100.0 * done, sypd, format_duration(wall / done - wall).c_str());
+    }
+  }
+  if (tty) std::fprintf(stderr, "\n");
+  output.finish(model);
+  const auto t1 = Clock::now();
+  const double wall = std::chrono::duration<double>(t1 - t0).count();
+  if (!opt.quiet) {
+    const ModelStats& st = model.stats();
+    const double sypd = wall > 0 ? model.time() / seconds_per_year(calendar) / (wall / 86400.0) : 0;
+    std::printf("floes: %s: %ld coupling steps, %lld sub-steps, %zu elements at the end\n",
+                cfg.get_string("run.name").c_str(), nsteps,
+                static_cast<long long>(st.substeps), model.elements().size());
+    std::printf("floes: wall time %.2f s (set-up %.2f s), %.3g SYPD, %.3g element-steps/s\n", wall,
+                std::chrono::duration<double>(t0 - t_setup).count(), sypd,
+                wall > 0 ? st.element_substeps / wall : 0.0);
+    for (const auto& f : output.files()) std::printf("floes: wrote %s\n", f.c_str());
+  }
+  return 0;
+}
+
+}  // namespace floes

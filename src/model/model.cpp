@@ -1,0 +1,289 @@
+#include "model/model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "contact/hooke.hpp"
+#include "core/constants.hpp"
+#include "core/error.hpp"
+#include "model/integrator.hpp"
+#include "model/scene_setup.hpp"
+
+namespace floes {
+
+void Model::declare_config(Schema& s) {
+  Grid::declare_config(s);
+  declare_velocity_field_config(s);
+  declare_scene_config(s);
+  s.add_bool("domain.periodic_x", false, "periodic boundary in x (the grid's extent is the period)");
+  s.add_bool("domain.periodic_y", false, "periodic boundary in y (the grid's extent is the period)");
+
+  s.add_bool("dynamics.enabled", true, "integrate element motion (false: thermodynamics only)");
+  s.add_double("dynamics.cfl", 0.15, "1", 1e-3, 0.5,
+               "C_dt in dt_stable = C_dt min sqrt(m_red / k_pair) (PHYSICS §2)");
+  s.add_double("dynamics.max_substep", 3600.0, "s", 1e-9, {},
+               "largest dynamics sub-step, also when no pair limits it");
+  s.add_double("dynamics.skin_fraction", 0.2, "1", 0.0, 2.0,
+               "Verlet skin as a fraction of the largest element radius");
+  s.add_double("dynamics.max_speed", 10.0, "m s-1", 0.0, {},
+               "instability guard: the run stops when an element moves faster");
+  s.add_choice("dynamics.coriolis", "grid_latitude", {"none", "f_plane", "grid_latitude"},
+               "Coriolis: none, f_plane (f = 2 Omega sin(dynamics.latitude)) or from the "
+               "grid projection's latitude at each element");
+  s.add_double("dynamics.latitude", 80.0, "degree", -90.0, 90.0, "latitude of the f-plane");
+  s.add_bool("dynamics.ocean_drag", true, "ice-ocean drag (implicit in the half kick)");
+  s.add_double("dynamics.rho_air", constants::kRhoAir, "kg m-3", 0.0, {}, "air density");
+  s.add_double("dynamics.c_air", 1.2e-3, "1", 0.0, 1.0, "air-ice drag coefficient C_a");
+  s.add_double("dynamics.c_water", 5.5e-3, "1", 0.0, 1.0, "ice-ocean drag coefficient C_w");
+  s.add_double("dynamics.turning_angle", 0.0, "degree", -90.0, 90.0,
+               "ocean turning angle theta_w (anticlockwise positive)");
+  s.add_choice("dynamics.tilt", "geostrophic", {"none", "geostrophic"},
+               "sea-surface tilt force: none, or the geostrophic estimate m f k x u_w");
+  s.add_double("ice.h_min_mass", 0.05, "m", 0.0, {}, "thickness floor used for the mass only");
+
+  s.add_choice("contact.model", "hooke", {"none", "hooke"},
+               "contact model between elements (none costs nothing)");
+  s.add_double("contact.hooke.kn", 1e7, "N m-1", 0.0, {}, "normal stiffness kn");
+  s.add_double("contact.hooke.kt", -1.0, "N m-1", {}, {},
+               "tangential stiffness kt; negative: 2/7 kn (LAMMPS default)");
+  s.add_double("contact.hooke.gamma_n", -1.0, "s-1", {}, {},
+               "normal damping rate; negative: from contact.hooke.damping_ratio");
+  s.add_double("contact.hooke.gamma_t", -1.0, "s-1", {}, {},
+               "tangential damping rate; negative: gamma_n / 2 (LAMMPS default)");
+  s.add_double("contact.hooke.damping_ratio", 0.3, "1", 0.0, 0.999,
+               "normal damping ratio for a pair of two mean elements (when gamma_n < 0)");
+  s.add_double("contact.hooke.mu", 0.5, "1", 0.0, {}, "Coulomb friction coefficient");
+}
+
+Model::~Model() = default;
+
+Model::Model(const Config& cfg) : grid_(Grid::from_config(cfg)) {
+  domain_ = grid_.domain();
+  domain_.periodic_x = cfg.get_bool("domain.periodic_x");
+  domain_.periodic_y = cfg.get_bool("domain.periodic_y");
+
+  MassParams mp;
+  mp.h_min = cfg.get_double("ice.h_min_mass");
+  elements_.set_mass_params(mp);
+  initialize_elements(cfg);
+
+  dynamics_on_ = cfg.get_bool("dynamics.enabled");
+  cfl_ = cfg.get_double("dynamics.cfl");
+  max_substep_ = cfg.get_double("dynamics.max_substep");
+  max_speed_ = cfg.get_double("dynamics.max_speed");
+  air_.rho_air = cfg.get_double("dynamics.rho_air");
+  air_.c_air = cfg.get_double("dynamics.c_air");
+  ocean_.c_water = cfg.get_double("dynamics.c_water");
+  ocean_.turning_angle = cfg.get_double("dynamics.turning_angle") * constants::kPi / 180.0;
+  wind_ = make_wind_field(cfg, domain_);
+  current_ = make_current_field(cfg, domain_);
+
+  const std::string& cor = cfg.get_string("dynamics.coriolis");
+  const bool coriolis = cor != "none";
+  coriolis_from_grid_ = cor == "grid_latitude";
+  if (coriolis_from_grid_ && grid_.projection().kind == Projection::Plane &&
+      !cfg.is_set("grid.projection")) {
+    // The plane projection labels idealised scenes with a reference latitude; fine to use.
+  }
+  f_plane_ = coriolis_parameter(cfg.get_double("dynamics.latitude"));
+  const bool drag = cfg.get_bool("dynamics.ocean_drag");
+  kick_kind_ = drag ? (coriolis ? KickKind::DragCoriolis : KickKind::Drag)
+                    : (coriolis ? KickKind::Coriolis : KickKind::Explicit);
+  geostrophic_tilt_ = coriolis && cfg.get_string("dynamics.tilt") == "geostrophic" &&
+                      !current_->is_zero();
+
+  const std::string& contact = cfg.get_string("contact.model");
+  if (contact == "hooke") {
+    HookeParams hp;
+    hp.kn = cfg.get_double("contact.hooke.kn");
+    hp.kt = cfg.get_double("contact.hooke.kt");
+    if (hp.kt < 0) hp.kt = 2.0 / 7.0 * hp.kn;
+    hp.mu = cfg.get_double("contact.hooke.mu");
+    hp.gamma_n = cfg.get_double("contact.hooke.gamma_n");
+    if (hp.gamma_n < 0) {
+      double mean_mass = 0;
+      std::size_t n = 0;
+      for (std::size_t i = 0; i < elements_.size(); ++i) {
+        if (!elements_.is_fixed(i)) mean_mass += elements_.mass[i], ++n;
+      }
+      mean_mass = n ? mean_mass / n : 1.0;
+      const double zeta = cfg.get_double("contact.hooke.damping_ratio");
+      hp.gamma_n = 2.0 * zeta * std::sqrt(hp.kn / (0.5 * mean_mass));
+    }
+    hp.gamma_t = cfg.get_double("contact.hooke.gamma_t");
+    if (hp.gamma_t < 0) hp.gamma_t = 0.5 * hp.gamma_n;
+    hp.validate();
+    contact_ = std::make_unique<HookeContact>(hp);
+  }
+  if (contact_ && dynamics_on_) {
+    double rmax = 0;
+    for (double r : elements_.radius) rmax = std::max(rmax, r);
+    NeighborParams np;
+    np.skin = std::max(cfg.get_double("dynamics.skin_fraction") * rmax, 1e-9 * (rmax + 1.0));
+    neighbors_ = std::make_unique<NeighborList>(np);
+  }
+  if (dynamics_on_ && elements_.size() > 0) {
+    sample_forcing();
+    rebuild_neighbors();
+    compute_forces(0.0);  // forces at t = 0 for the first half kick (no spring increment)
+  }
+}
+
+void Model::initialize_elements(const Config& cfg) {
+  build_scene_elements(cfg, grid_, domain_, elements_);
+}
+
+double Model::stable_substep() const {
+  double dt = max_substep_;
+  if (contact_) {
+    const double k = contact_->max_stiffness(elements_);
+    double mmin = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < elements_.size(); ++i) {
+      if (!elements_.is_fixed(i)) mmin = std::min(mmin, elements_.mass[i]);
+    }
+    // The smallest reduced mass of any pair is at least half the smallest element mass.
+    if (k > 0 && std::isfinite(mmin)) dt = std::min(dt, cfl_ * std::sqrt(0.5 * mmin / k));
+  }
+  return dt;
+}
+
+void Model::sample_forcing() {
+  const std::size_t n = elements_.size();
+  uw_.resize(n);
+  vw_.resize(n);
+  fext_x_.resize(n);
+  fext_y_.resize(n);
+  coriolis_.resize(n);
+  mobile_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) mobile_[i] = elements_.is_fixed(i) ? 0 : 1;
+  current_->sample(time_, n, elements_.x.data(), elements_.y.data(), uw_.data(), vw_.data());
+  // Air stress (absolute wind) is constant over the coupling step: τ_a A, N.
+  wind_->sample(time_, n, elements_.x.data(), elements_.y.data(), fext_x_.data(),
+                fext_y_.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    double tx, ty;
+    air_stress(air_, fext_x_[i], fext_y_[i], tx, ty);
+    fext_x_[i] = tx * elements_.ice_area[i];
+    fext_y_[i] = ty * elements_.ice_area[i];
+  }
+  if (coriolis_from_grid_) {
+    for (std::size_t i = 0; i < n; ++i) {
+      double lat, lon;
+      plane_to_geographic(grid_.projection(), elements_.x[i], elements_.y[i], lat, lon);
+      coriolis_[i] = coriolis_parameter(lat);
+    }
+  } else {
+    std::fill(coriolis_.begin(), coriolis_.end(), f_plane_);
+  }
+  // Sea-surface tilt from geostrophy: f k×u_w = −g ∇η, so −m g ∇η = m f k×u_w
+  // (PHYSICS §3 wrote −m f k×u_w; that sign would push ice against a geostrophic current).
+  if (geostrophic_tilt_) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double mf = elements_.mass[i] * coriolis_[i];
+      fext_x_[i] += -mf * vw_[i];
+      fext_y_[i] += mf * uw_[i];
+    }
+  }
+}
+
+void Model::rebuild_neighbors() {
+  if (!neighbors_) return;
+  const std::vector<std::size_t>& perm = neighbors_->build(elements_, domain_);
+  auto permute = [&perm](auto& v) {
+    auto old = v;
+    for (std::size_t k = 0; k < perm.size(); ++k) v[k] = old[perm[k]];
+  };
+  if (!perm.empty()) {
+    permute(uw_);
+    permute(vw_);
+    permute(fext_x_);
+    permute(fext_y_);
+    permute(coriolis_);
+    permute(mobile_);
+  }
+  contact_->on_rebuild(elements_, neighbors_->pairs());
+  needs_rebuild_ = false;
+  ++stats_.neighbor_builds;
+}
+
+void Model::compute_forces(double dt) {
+  elements_.clear_forces();
+  if (contact_) contact_->add_forces(elements_, neighbors_->pairs(), domain_, dt);
+}
+
+void Model::run_dynamics(double dt_couple) {
+  const std::size_t n = elements_.size();
+  const double dt_stable = stable_substep();
+  const int nsub = static_cast<int>(std::ceil(dt_couple / dt_stable * (1.0 - 1e-12)));
+  const double dt = dt_couple / nsub;
+  stats_.last_substeps = nsub;
+  stats_.last_dt_stable = dt_stable;
+  auto kick_arrays = [&]() {
+    KickArrays k;
+    k.n = elements_.size();
+    k.mass = elements_.mass.data();
+    k.inertia = elements_.inertia.data();
+    k.area = elements_.ice_area.data();
+    k.fx = elements_.fx.data();
+    k.fy = elements_.fy.data();
+    k.fx_ext = fext_x_.data();
+    k.fy_ext = fext_y_.data();
+    k.torque = elements_.torque.data();
+    k.uw = uw_.data();
+    k.vw = vw_.data();
+    k.coriolis = coriolis_.data();
+    k.mobile = mobile_.data();
+    k.vx = elements_.vx.data();
+    k.vy = elements_.vy.data();
+    k.omega = elements_.omega.data();
+    return k;
+  };
+  for (int s = 0; s < nsub; ++s) {
+    half_kick(kick_kind_, ocean_, kick_arrays(), 0.5 * dt);
+    const double moved = drift(elements_, domain_, dt);
+    if (neighbors_ && (needs_rebuild_ || neighbors_->needs_rebuild(elements_, domain_, moved))) {
+      rebuild_neighbors();
+    }
+    compute_forces(dt);
+    half_kick(kick_kind_, ocean_, kick_arrays(), 0.5 * dt);
+    if (contact_) contact_->after_substep(elements_, neighbors_->pairs(), domain_, dt);
+  }
+  stats_.substeps += nsub;
+  stats_.element_substeps += static_cast<double>(nsub) * static_cast<double>(n);
+}
+
+void Model::advance(double dt_couple) {
+  if (!(dt_couple > 0)) throw Error("Model::advance: the coupling interval must be positive");
+  stages_.clear();
+  stages_.push_back(Stage::Import);  // driver/coupler fields are already set on the grid
+  stages_.push_back(Stage::SampleForcing);
+  if (dynamics_on_) sample_forcing();
+  stages_.push_back(Stage::Thermodynamics);
+  stages_.push_back(Stage::Dynamics);
+  if (dynamics_on_ && !elements_.empty()) run_dynamics(dt_couple);
+  stages_.push_back(Stage::Remap);
+  stages_.push_back(Stage::Export);
+  ++stats_.coupling_steps;
+  time_ += dt_couple;
+  check_state();
+}
+
+double Model::kinetic_energy() const { return floes::kinetic_energy(elements_); }
+
+void Model::check_state() const {
+  for (std::size_t i = 0; i < elements_.size(); ++i) {
+    const double v2 = elements_.vx[i] * elements_.vx[i] + elements_.vy[i] * elements_.vy[i];
+    if (!std::isfinite(v2 + elements_.x[i] + elements_.y[i]) || v2 > max_speed_ * max_speed_) {
+      std::ostringstream s;
+      s << "instability at t = " << time_ << " s: element id " << elements_.id[i] << " at (x, y) = ("
+        << elements_.x[i] << ", " << elements_.y[i] << ") m has speed " << std::sqrt(v2)
+        << " m/s (limit dynamics.max_speed = " << max_speed_
+        << " m/s); lower dynamics.cfl or check the forcing and the initial overlaps";
+      throw InstabilityError(s.str());
+    }
+  }
+}
+
+}  // namespace floes

@@ -1,0 +1,102 @@
+#pragma once
+// Model: owns the physical state and its components and advances it by a given coupling
+// interval (STYLE rule 1: the model is not the driver — no clock of its own beyond the
+// elapsed model time, no files, no output schedule). Model::advance is the one place that
+// owns the order of one coupling step (ARCHITECTURE "One coupling step", STYLE rule 6).
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "contact/contact_model.hpp"
+#include "core/config.hpp"
+#include "core/domain.hpp"
+#include "elements/element_store.hpp"
+#include "forcing/external_forces.hpp"
+#include "forcing/velocity_fields.hpp"
+#include "grid/grid.hpp"
+#include "neighbors/neighbor_list.hpp"
+
+namespace floes {
+
+/// Counters of the work done, for the run summary and benchmarks.
+struct ModelStats {
+  std::int64_t coupling_steps = 0;
+  std::int64_t substeps = 0;
+  double element_substeps = 0;  // sum over sub-steps of the element count
+  std::int64_t neighbor_builds = 0;
+  int last_substeps = 0;        // sub-steps of the last coupling step
+  double last_dt_stable = 0;    // s
+};
+
+/// The steps of Model::advance, in order; recorded so a test can hold the documented order
+/// (ARCHITECTURE "One coupling step") to the code.
+enum class Stage { Import, SampleForcing, Thermodynamics, Dynamics, Remap, Export };
+
+class Model {
+ public:
+  /// Declare every key the model and its components read.
+  static void declare_config(Schema& schema);
+  /// Build grid, elements, contacts, forcing and thermodynamics from a validated config.
+  /// Incompatible choices fail here, before step 1, with the key path in the message.
+  explicit Model(const Config& config);
+  ~Model();
+  Model(const Model&) = delete;
+  Model& operator=(const Model&) = delete;
+
+  /// Advance the state by one coupling interval dt_couple (s): the coupling step of
+  /// ARCHITECTURE.md, with n = ceil(dt_couple / dt_stable) dynamics sub-steps.
+  void advance(double dt_couple);
+
+  double time() const { return time_; }  // s since the start of the run
+  const ElementStore& elements() const { return elements_; }
+  ElementStore& elements() { return elements_; }
+  const Grid& grid() const { return grid_; }
+  const Domain& domain() const { return domain_; }
+  const ModelStats& stats() const { return stats_; }
+  const std::vector<Stage>& last_stages() const { return stages_; }
+
+  /// Stable sub-step estimate (PHYSICS §2): C_dt min sqrt(m_red / k) over the active pair
+  /// stiffness, capped by dynamics.max_substep.
+  double stable_substep() const;
+  /// Total kinetic energy of the mobile elements, J.
+  double kinetic_energy() const;
+
+ private:
+  void initialize_elements(const Config& config);
+  void sample_forcing();
+  void run_dynamics(double dt_couple);
+  void rebuild_neighbors();
+  void compute_forces(double dt);
+  void check_state() const;
+
+  // Configuration resolved once (STYLE rule 2: kernels chosen at initialization).
+  Grid grid_;
+  Domain domain_;
+  ElementStore elements_;
+  std::unique_ptr<NeighborList> neighbors_;  // null when there is no contact model
+  std::unique_ptr<ContactModel> contact_;    // null for contact.model = none
+  std::unique_ptr<VelocityField> wind_, current_;
+  AirDragParams air_;
+  OceanDragParams ocean_;
+  KickKind kick_kind_ = KickKind::Explicit;
+  bool dynamics_on_ = true;
+  bool geostrophic_tilt_ = false;
+  bool coriolis_from_grid_ = false;
+  double f_plane_ = 0.0;       // s-1
+  double cfl_ = 0.15;          // C_dt
+  double max_substep_ = 3600;  // s
+  double max_speed_ = 10.0;    // m s-1, instability guard
+
+  // Per-element forcing for the current coupling step (aligned with elements_).
+  std::vector<double> uw_, vw_, coriolis_, fext_x_, fext_y_;
+  std::vector<std::uint8_t> mobile_;
+  std::vector<double> kick_fx_, kick_fy_;  // contact + external forces of the last pass
+
+  double time_ = 0.0;
+  bool needs_rebuild_ = true;
+  ModelStats stats_;
+  std::vector<Stage> stages_;
+};
+
+}  // namespace floes
