@@ -48,8 +48,8 @@ std::vector<double> read_doubles(int ncid, int varid, const std::string& path,
   const auto shape = var_shape(ncid, varid);
   if (shape != expect) {
     std::string got, want;
-    for (auto s : shape) got += (got.empty() ? "" : ", ") + std::to_string(s);
-    for (auto s : expect) want += (want.empty() ? "" : ", ") + std::to_string(s);
+    for (auto s : shape) got += (got.empty() ? std::string() : std::string(", ")) + std::to_string(s);
+    for (auto s : expect) want += (want.empty() ? std::string() : std::string(", ")) + std::to_string(s);
     throw InputError(path + ": variable '" + name + "' has shape (" + got + "), expected (" +
                      want + ")");
   }

@@ -1,0 +1,116 @@
+#pragma once
+// Element <-> grid transfer (PHYSICS §7).
+//
+// element -> grid: w_ec = area(disc_e ∩ cell_c) / area(disc_e ∩ ocean), summed over ocean
+// cells only, so that sum_c w_ec = 1 for every mapped element and any extensive element
+// quantity q_e maps to q_c = sum_e w_ec q_e with sum_c q_c = sum_e q_e (to round-off).
+// The overlap areas are exact (closed form, disc_rect_overlap). W is a sparse
+// (cells x elements) matrix rebuilt once per coupling step.
+//
+// grid -> element: smooth state fields (winds, currents, air temperature) are sampled
+// bilinearly between ocean cell centres (GridSampler); fluxes use the transpose weights
+// (RemapWeights::to_elements_per_ice_area) so that what the grid gives equals what the
+// elements receive.
+#include <Eigen/SparseCore>
+#include <cstdint>
+#include <vector>
+
+#include "elements/element_store.hpp"
+#include "grid/grid.hpp"
+
+namespace floes {
+
+/// Exact area (m2) of disc {|p - (cx, cy)| <= r} ∩ rectangle [x0, x1] x [y0, y1].
+/// The area is the integral over x of the clipped chord length
+///   L(x) = max(0, min(y1, cy + h(x)) - max(y0, cy - h(x))),  h(x) = sqrt(r^2 - (x - cx)^2),
+/// split at the x where cy +- h(x) crosses y0 or y1, so that on every piece each chord end is
+/// either a constant or +-h(x), whose primitive is
+///   G(s) = (s sqrt(r^2 - s^2) + r^2 asin(s / r)) / 2,  s = x - cx.
+double disc_rect_overlap(double cx, double cy, double r, double x0, double x1, double y0,
+                         double y1);
+
+/// What to do with a mobile element whose disc covers no ocean cell (outside the grid, or
+/// entirely over land): Error throws floes::Error naming the element id and position; Skip
+/// leaves it off the grid and lists it in RemapWeights::unmapped_ids().
+enum class UnmappedPolicy { Error, Skip };
+
+struct RemapParams {
+  UnmappedPolicy unmapped = UnmappedPolicy::Error;
+  bool include_fixed = false;  // fixed (coast) elements are not ice on the grid: skipped
+};
+
+class RemapWeights {
+ public:
+  using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor, std::int64_t>;
+
+  /// Build W for the current element positions and radii (once per coupling step).
+  /// Only the cells in each disc's bounding box are visited.
+  void build(const Grid& grid, const ElementStore& store, const RemapParams& params = {});
+
+  /// (cells x elements); column e is zero for skipped (fixed or unmapped) elements.
+  const Matrix& matrix() const { return w_; }
+  std::size_t cell_count() const { return static_cast<std::size_t>(w_.rows()); }
+  std::size_t element_count() const { return static_cast<std::size_t>(w_.cols()); }
+  /// True when element e is on the grid (sum_c w_ec = 1).
+  bool is_mapped(std::size_t e) const { return mapped_[e] != 0; }
+  const std::vector<std::int64_t>& unmapped_ids() const { return unmapped_ids_; }
+
+  /// q_c = sum_e w_ec q_e for an extensive element quantity (m2, m3, kg, kg m s-1, N, ...).
+  std::vector<double> to_grid(const std::vector<double>& element_values) const;
+  /// f_e = sum_c w_ec f_c: a flux per unit ice area on the grid (W m-2, N m-2, kg m-2 s-1)
+  /// handed to elements with the transpose weights. Then sum_e A_e f_e = sum_c a_c f_c
+  /// exactly, a_c = sum_e w_ec A_e the grid ice area.
+  std::vector<double> to_elements_per_ice_area(const std::vector<double>& grid_values) const;
+  /// Distribute cell totals Q_c (J, kg, ...) to elements in proportion to each element's
+  /// share of the cell's ice area: q_e = A_e sum_c w_ec Q_c / a_c. sum_e q_e = sum_c Q_c over
+  /// cells with ice; the total of Q_c in cells without ice is returned in *left_on_grid.
+  std::vector<double> distribute_extensive(const std::vector<double>& cell_totals,
+                                           const std::vector<double>& element_ice_area,
+                                           double* left_on_grid) const;
+
+ private:
+  Matrix w_;
+  std::vector<std::uint8_t> mapped_;
+  std::vector<std::int64_t> unmapped_ids_;
+};
+
+/// Ice on the grid after element -> grid remap (PHYSICS §7). Extensive per cell; land cells 0.
+struct GridIceState {
+  std::vector<double> ice_area;     // a_c = sum w A_e, m2
+  std::vector<double> ice_volume;   // m3
+  std::vector<double> snow_volume;  // m3
+  std::vector<double> mass;         // sum w m_e, kg
+  std::vector<double> momentum_x;   // sum w m_e vx_e, kg m s-1
+  std::vector<double> momentum_y;
+  std::vector<double> concentration;  // min(a_c / cell_area, 1), fraction; 0 on land
+  std::vector<double> thickness;      // volume / ice area, m; NaN where a_c = 0
+  std::vector<double> u, v;           // momentum / mass, m s-1; NaN where mass = 0
+  double clipped_area = 0.0;          // sum_c max(a_c - cell_area, 0), m2 (the capped amount)
+  double max_concentration = 0.0;     // max_c a_c / cell_area before the cap
+  double element_ice_area = 0.0;      // sum of A_e over mapped elements, m2
+  double element_ice_volume = 0.0;    // m3
+};
+
+GridIceState remap_ice_state(const Grid& grid, const ElementStore& store,
+                             const RemapWeights& weights);
+
+/// Bilinear, land-aware sampling of cell-centred grid fields at points (element centres).
+/// The four centres around a point get bilinear weights; land cells drop out and the rest
+/// are renormalised. Beyond the outermost centres the stencil is clamped (constant
+/// extrapolation to the grid edge). When all four are land, the nearest ocean cell centre
+/// within two cells is used; when there is none, build() throws floes::Error naming the point.
+class GridSampler {
+ public:
+  void build(const Grid& grid, const std::vector<double>& x, const std::vector<double>& y);
+  /// Convenience: the centres of all elements of a store.
+  void build(const Grid& grid, const ElementStore& store) { build(grid, store.x, store.y); }
+  std::vector<double> sample(const std::vector<double>& grid_field) const;
+  std::size_t point_count() const { return idx_.size() / 4; }
+
+ private:
+  std::vector<std::int64_t> idx_;  // 4 per point
+  std::vector<double> w_;          // 4 per point
+  std::size_t cells_ = 0;
+};
+
+}  // namespace floes
