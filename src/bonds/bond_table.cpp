@@ -1,0 +1,229 @@
+#include "bonds/bond_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace floes {
+
+std::size_t BondTable::count_intact() const {
+  return static_cast<std::size_t>(std::count(intact.begin(), intact.end(), std::uint8_t{1}));
+}
+
+void BondTable::push_back_raw() {
+  for (auto* v : {&width, &thickness, &rest_length, &p1ix, &p1iy, &p2ix, &p2iy, &p1jx, &p1jy,
+                  &p2jx, &p2jy, &chi1, &chi2})
+    v->push_back(0.0);
+  id_i.push_back(-1);
+  id_j.push_back(-1);
+  i.push_back(0);
+  j.push_back(0);
+  intact.push_back(1);
+}
+
+std::size_t BondTable::add(const ElementStore& e, const Domain& domain, const BondSpec& s) {
+  if (s.i >= e.size() || s.j >= e.size())
+    throw Error("bond (" + std::to_string(s.i) + ", " + std::to_string(s.j) +
+                "): element index out of range (" + std::to_string(e.size()) + " elements)");
+  if (s.i == s.j) throw Error("bond of element " + std::to_string(s.i) + " with itself");
+  if (!(s.width > 0))
+    throw Error("bond between ids " + std::to_string(e.id[s.i]) + " and " +
+                std::to_string(e.id[s.j]) + ": width must be > 0 m, got " +
+                std::to_string(s.width));
+  // element i of the bond is the one with the lower global id
+  std::size_t a = s.i, b = s.j;
+  if (e.id[b] < e.id[a]) std::swap(a, b);
+  const IdPair key(e.id[a], e.id[b]);
+  if (lookup_.count(key))
+    throw Error("duplicate bond between element ids " + std::to_string(key.lo) + " and " +
+                std::to_string(key.hi));
+  const double dx = domain.wrap_dx(e.x[b] - e.x[a]), dy = domain.wrap_dy(e.y[b] - e.y[a]);
+  const double d = std::sqrt(dx * dx + dy * dy);
+  if (!(d > 0))
+    throw Error("bond between element ids " + std::to_string(key.lo) + " and " +
+                std::to_string(key.hi) + ": the elements coincide");
+  const double nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
+  const double ra = e.radius[a], rb = e.radius[b];
+  const double along = (d * d + ra * ra - rb * rb) / (2.0 * d);  // radical line from x_a
+  const double cx = along * nx, cy = along * ny;                 // centre relative to x_a
+  const double hl = 0.5 * s.width;
+  const double P1x = cx - hl * tx, P1y = cy - hl * ty;  // relative to x_a
+  const double P2x = cx + hl * tx, P2y = cy + hl * ty;
+  const std::size_t k = size();
+  push_back_raw();
+  id_i[k] = key.lo;
+  id_j[k] = key.hi;
+  i[k] = static_cast<std::uint32_t>(a);
+  j[k] = static_cast<std::uint32_t>(b);
+  width[k] = s.width;
+  thickness[k] = s.thickness >= 0 ? s.thickness : std::min(e.thickness(a), e.thickness(b));
+  if (!(thickness[k] > 0))
+    throw Error("bond between element ids " + std::to_string(key.lo) + " and " +
+                std::to_string(key.hi) + ": thickness must be > 0 m (element without ice?)");
+  rest_length[k] = d;
+  // body frames: p = R(-theta) (P - x)
+  auto to_body = [](double theta, double px, double py, double& bx, double& by) {
+    const double c = std::cos(theta), sn = std::sin(theta);
+    bx = c * px + sn * py;
+    by = -sn * px + c * py;
+  };
+  to_body(e.theta[a], P1x, P1y, p1ix[k], p1iy[k]);
+  to_body(e.theta[a], P2x, P2y, p2ix[k], p2iy[k]);
+  to_body(e.theta[b], P1x - dx, P1y - dy, p1jx[k], p1jy[k]);
+  to_body(e.theta[b], P2x - dx, P2y - dy, p2jx[k], p2jy[k]);
+  chi1[k] = 0.0;
+  chi2[k] = 1.0;
+  intact[k] = 1;
+  lookup_.emplace(key, static_cast<std::uint32_t>(k));
+  ++version_;
+  return k;
+}
+
+void BondTable::create_from_edges(const ElementStore& e, const Domain& domain,
+                                  const std::vector<BondSpec>& edges) {
+  for (const auto& s : edges) add(e, domain, s);
+}
+
+std::size_t BondTable::create_by_gap(const ElementStore& e, const Domain& domain,
+                                     double gap_tolerance, double width_factor) {
+  const std::size_t n = e.size();
+  if (n < 2) return 0;
+  double rmax = 0;
+  for (double r : e.radius) rmax = std::max(rmax, r);
+  const double cell = 2.0 * rmax + std::max(gap_tolerance, 0.0);
+  double xmin = e.x[0], ymin = e.y[0], xmax = e.x[0], ymax = e.y[0];
+  for (std::size_t k = 0; k < n; ++k) {
+    xmin = std::min(xmin, e.x[k]);
+    xmax = std::max(xmax, e.x[k]);
+    ymin = std::min(ymin, e.y[k]);
+    ymax = std::max(ymax, e.y[k]);
+  }
+  // periodic directions use the domain as the binning box so images wrap onto cells
+  const bool px = domain.periodic_x, py = domain.periodic_y;
+  if (px) { xmin = domain.xmin; xmax = domain.xmax; }
+  if (py) { ymin = domain.ymin; ymax = domain.ymax; }
+  const long nx = std::max(1L, static_cast<long>((xmax - xmin) / cell));
+  const long ny = std::max(1L, static_cast<long>((ymax - ymin) / cell));
+  const double cwx = (xmax - xmin) / nx + 1e-300, cwy = (ymax - ymin) / ny + 1e-300;
+  std::vector<std::vector<std::size_t>> bins(static_cast<std::size_t>(nx * ny));
+  auto bin_of = [&](double v, double lo, double w, long m) {
+    long c = static_cast<long>((v - lo) / w);
+    return std::clamp(c, 0L, m - 1);
+  };
+  for (std::size_t k = 0; k < n; ++k)
+    bins[bin_of(e.y[k], ymin, cwy, ny) * nx + bin_of(e.x[k], xmin, cwx, nx)].push_back(k);
+  std::size_t created = 0;
+  std::vector<BondSpec> found;
+  for (std::size_t a = 0; a < n; ++a) {
+    const long bx = bin_of(e.x[a], xmin, cwx, nx), by = bin_of(e.y[a], ymin, cwy, ny);
+    for (long oy = -1; oy <= 1; ++oy)
+      for (long ox = -1; ox <= 1; ++ox) {
+        long cx = bx + ox, cy = by + oy;
+        if (px) cx = (cx + nx) % nx; else if (cx < 0 || cx >= nx) continue;
+        if (py) cy = (cy + ny) % ny; else if (cy < 0 || cy >= ny) continue;
+        // on small periodic grids a cell can be visited twice; add() is guarded by find()
+        for (std::size_t b : bins[cy * nx + cx]) {
+          if (b <= a) continue;
+          if (e.is_fixed(a) && e.is_fixed(b)) continue;
+          const double dx = domain.wrap_dx(e.x[b] - e.x[a]), dy = domain.wrap_dy(e.y[b] - e.y[a]);
+          const double d = std::sqrt(dx * dx + dy * dy);
+          if (d - e.radius[a] - e.radius[b] < gap_tolerance)
+            found.push_back({a, b, width_factor * 2.0 * std::min(e.radius[a], e.radius[b])});
+        }
+      }
+  }
+  for (const auto& s : found) {
+    if (find(e.id[s.i], e.id[s.j]) >= 0) continue;
+    add(e, domain, s);
+    ++created;
+  }
+  return created;
+}
+
+void BondTable::rebuild_lookup() {
+  lookup_.clear();
+  lookup_.reserve(size());
+  for (std::size_t k = 0; k < size(); ++k)
+    lookup_.emplace(IdPair(id_i[k], id_j[k]), static_cast<std::uint32_t>(k));
+}
+
+std::size_t BondTable::refresh_indices(const ElementStore& e) {
+  std::unordered_map<std::int64_t, std::uint32_t> where;
+  where.reserve(e.size());
+  for (std::size_t k = 0; k < e.size(); ++k) where.emplace(e.id[k], static_cast<std::uint32_t>(k));
+  std::size_t lost = 0;
+  for (std::size_t k = 0; k < size(); ++k) {
+    auto a = where.find(id_i[k]), b = where.find(id_j[k]);
+    if (a == where.end() || b == where.end()) {
+      intact[k] = 0;
+      ++lost;
+      continue;
+    }
+    i[k] = a->second;
+    j[k] = b->second;
+  }
+  if (lost) compact();
+  ++version_;
+  return lost;
+}
+
+void BondTable::compact() {
+  std::size_t w = 0;
+  for (std::size_t k = 0; k < size(); ++k) {
+    if (!intact[k]) continue;
+    if (w != k) {
+      id_i[w] = id_i[k];
+      id_j[w] = id_j[k];
+      i[w] = i[k];
+      j[w] = j[k];
+      for (auto* v : {&width, &thickness, &rest_length, &p1ix, &p1iy, &p2ix, &p2iy, &p1jx,
+                      &p1jy, &p2jx, &p2jy, &chi1, &chi2})
+        (*v)[w] = (*v)[k];
+      intact[w] = 1;
+    }
+    ++w;
+  }
+  if (w == size()) return;
+  id_i.resize(w);
+  id_j.resize(w);
+  i.resize(w);
+  j.resize(w);
+  intact.resize(w);
+  for (auto* v : {&width, &thickness, &rest_length, &p1ix, &p1iy, &p2ix, &p2iy, &p1jx, &p1jy,
+                  &p2jx, &p2jy, &chi1, &chi2})
+    v->resize(w);
+  rebuild_lookup();
+  ++version_;
+}
+
+std::int64_t BondTable::find(std::int64_t a, std::int64_t b) const {
+  auto it = lookup_.find(IdPair(a, b));
+  return it == lookup_.end() ? -1 : static_cast<std::int64_t>(it->second);
+}
+
+void BondTable::record(const BondBreakEvent& ev) {
+  events_.push_back(ev);
+  if (!ev.full) {
+    ++counts_.partial;
+    return;
+  }
+  switch (ev.mode) {
+    case BondFailureMode::Tension: ++counts_.full_tension; break;
+    case BondFailureMode::Compression: ++counts_.full_compression; break;
+    default: ++counts_.full_shear; break;
+  }
+}
+
+std::vector<BondBreakEvent> BondTable::take_events() {
+  std::vector<BondBreakEvent> out;
+  out.swap(events_);
+  return out;
+}
+
+void BondTable::clear() {
+  *this = BondTable{};
+}
+
+}  // namespace floes

@@ -1,0 +1,388 @@
+#include "bonds/hopkins_contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <unordered_map>
+
+#include "contact/calibration.hpp"
+#include "core/config.hpp"
+#include "core/constants.hpp"
+#include "core/error.hpp"
+
+namespace floes {
+
+HopkinsContact::HopkinsContact(const HopkinsParams& p)
+    : p_(p), cp_(p.contact_params()), tan_phi_(std::tan(p.friction_angle)) {
+  if (p_.calibration == BondCalibration::Hexagonal && (p_.nu > 1.0 / 3.0 + 1e-12 || p_.nu <= -1.0))
+    throw ConfigError("contact.hopkins.nu = " + std::to_string(p_.nu) +
+                      ": the hexagonal bond calibration can only represent -1 < nu <= 1/3; choose "
+                      "nu in that range or set contact.hopkins.calibration: direct");
+}
+
+void HopkinsContact::declare_config(Schema& s) {
+  const std::string k = "contact.hopkins.";
+  s.add_double(k + "E", 1.0e9, "Pa", 0.0, std::nullopt,
+               "Young's modulus of the ice (continuum value; see calibration)");
+  s.add_double(k + "nu", 0.3, "1", -0.99, 0.5,
+               "Poisson ratio of the ice; the hexagonal calibration needs nu <= 1/3");
+  s.add_choice(k + "calibration", "hexagonal", {"hexagonal", "direct"},
+               "hexagonal: bond stiffnesses chosen so that a hexagonal lattice has modulus E and "
+               "Poisson ratio nu (docs/science-bonds.md); direct: k_n = E h_b / l0, "
+               "k_s = G h_b / l0 as written in PHYSICS §4");
+  s.add_double(k + "sigma_t0", 5.0e5, "Pa", 0.0, std::nullopt,
+               "bond tensile strength; sigma_t = sigma_t0 h_b (N m-1)");
+  s.add_double(k + "sigma_c0", 2.5e6, "Pa", 0.0, std::nullopt,
+               "bond compressive strength; sigma_c = sigma_c0 h_b (N m-1)");
+  s.add_double(k + "friction_angle", 30.0, "degree", 0.0, 89.0,
+               "Mohr-Coulomb friction angle phi of the bond shear criterion");
+  s.add_choice(k + "strength", "constant", {"constant", "power_law"},
+               "constant: sigma = sigma_0 h_b; power_law: sigma = sigma_0 h_b (h_b / h_ref)^n "
+               "(thickness effect of the ISO 19906 ice pressure law)");
+  s.add_double(k + "strength_h_ref", 1.0, "m", 1e-6, std::nullopt,
+               "reference thickness h_ref of the power-law strength");
+  s.add_double(k + "strength_exponent", -0.5, "1", -2.0, 2.0,
+               "exponent n of the power-law strength");
+  s.add_double(k + "zeta_b", 0.2, "1", 0.0, 1.0,
+               "bond damping ratio of the pair's critical damping");
+  s.add_double(k + "chi_eps", 1e-3, "1", 0.0, 0.5,
+               "a bond breaks when its intact span chi2 - chi1 is shorter than this");
+  s.add_bool(k + "failure", true, "bonds fail in tension, compression and shear");
+  s.add_double(k + "mu", 0.5, "1", 0.0, std::nullopt,
+               "Coulomb friction coefficient of unbonded contacts");
+  s.add_double(k + "c_r", 2.6e4, "N m-2", 0.0, std::nullopt,
+               "ridging strength per unit thickness: P_r = c_r h_r (N m-1)");
+  s.add_double(k + "zeta_c", 0.2, "1", 0.0, 1.0,
+               "normal damping ratio of unbonded contacts");
+  s.add_bool(k + "ridging", true, "plastic overlap of unbonded contacts is turned into thickness");
+  s.add_double(k + "bond_gap", 0.01, "1", 0.0, std::nullopt,
+               "random packings: discs closer than bond_gap * min(r_i, r_j) are bonded at start");
+}
+
+HopkinsParams HopkinsContact::params_from_config(const Config& c) {
+  const std::string k = "contact.hopkins.";
+  HopkinsParams p;
+  p.E = c.get_double(k + "E");
+  p.nu = c.get_double(k + "nu");
+  p.calibration = c.get_string(k + "calibration") == "direct" ? BondCalibration::Direct
+                                                              : BondCalibration::Hexagonal;
+  p.sigma_t0 = c.get_double(k + "sigma_t0");
+  p.sigma_c0 = c.get_double(k + "sigma_c0");
+  p.friction_angle = c.get_double(k + "friction_angle") * constants::kPi / 180.0;
+  p.strength = c.get_string(k + "strength") == "power_law" ? StrengthLaw::PowerLaw
+                                                           : StrengthLaw::Constant;
+  p.strength_h_ref = c.get_double(k + "strength_h_ref");
+  p.strength_exponent = c.get_double(k + "strength_exponent");
+  p.zeta_b = c.get_double(k + "zeta_b");
+  p.chi_eps = c.get_double(k + "chi_eps");
+  p.failure = c.get_bool(k + "failure");
+  p.mu = c.get_double(k + "mu");
+  p.c_r = c.get_double(k + "c_r");
+  p.zeta_c = c.get_double(k + "zeta_c");
+  p.ridging = c.get_bool(k + "ridging");
+  if (!(p.E > 0)) c.fail(k + "E", "must be > 0 Pa");
+  if (p.calibration == BondCalibration::Hexagonal && p.nu > 1.0 / 3.0)
+    c.fail(k + "nu",
+           "the hexagonal calibration (central + shear springs) can only represent nu <= 1/3; "
+           "choose nu <= 0.3333 or set contact.hopkins.calibration: direct");
+  return p;
+}
+
+BondStiffness HopkinsContact::stiffness(std::size_t b) const {
+  const double h = bonds_.thickness[b];
+  const HexCalibrated k = p_.calibration == BondCalibration::Hexagonal
+                              ? hexagonal_bond_stiffness(p_.E, p_.nu, h, bonds_.width[b])
+                              : direct_bond_stiffness(p_.E, p_.nu, h, bonds_.rest_length[b]);
+  return {k.k_n, k.k_s};
+}
+
+BondStrength HopkinsContact::strength(std::size_t b) const {
+  const double h = bonds_.thickness[b];
+  double f = h;  // sigma = sigma_0 h_b
+  if (p_.strength == StrengthLaw::PowerLaw) f *= std::pow(h / p_.strength_h_ref, p_.strength_exponent);
+  return {p_.sigma_t0 * f, p_.sigma_c0 * f, tan_phi_};
+}
+
+void HopkinsContact::refresh_bond_constants() {
+  const std::size_t nb = bonds_.size();
+  kn_.resize(nb);
+  ks_.resize(nb);
+  sig_t_.resize(nb);
+  sig_c_.resize(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const BondStiffness k = stiffness(b);
+    const BondStrength s = strength(b);
+    kn_[b] = k.k_n;
+    ks_[b] = k.k_s;
+    sig_t_[b] = s.sigma_t;
+    sig_c_[b] = s.sigma_c;
+  }
+  bond_version_ = bonds_.version();
+}
+
+void HopkinsContact::on_rebuild(const ElementStore& e, const PairList& pairs) {
+  bonds_.refresh_indices(e);
+  bonds_.compact();
+  refresh_bond_constants();
+  std::unordered_map<IdPair, HopkinsContactHistory, IdPairHash> old;
+  old.reserve(keys_.size());
+  for (std::size_t k = 0; k < keys_.size(); ++k) {
+    const auto& h = hist_[k];
+    if (h.xi_x != 0 || h.xi_y != 0 || h.delta_p != 0) old.emplace(keys_[k], h);
+  }
+  const std::size_t np = pairs.size();
+  keys_.resize(np);
+  hist_.assign(np, HopkinsContactHistory{});
+  pair_bond_.assign(np, -1);
+  for (std::size_t k = 0; k < np; ++k) {
+    keys_[k] = IdPair(e.id[pairs.i[k]], e.id[pairs.j[k]]);
+    if (!old.empty()) {
+      auto it = old.find(keys_[k]);
+      if (it != old.end()) hist_[k] = it->second;
+    }
+    if (bonds_.size()) pair_bond_[k] = static_cast<std::int32_t>(bonds_.find(keys_[k].lo, keys_[k].hi));
+  }
+}
+
+void HopkinsContact::update_trig(const ElementStore& e) {
+  const std::size_t n = e.size();
+  cos_.resize(n);
+  sin_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    cos_[k] = std::cos(e.theta[k]);
+    sin_[k] = std::sin(e.theta[k]);
+  }
+}
+
+BondWorld HopkinsContact::world(const ElementStore& e, const Domain& domain, std::size_t b) const {
+  const std::uint32_t i = bonds_.i[b], j = bonds_.j[b];
+  const double ci = cos_[i], si = sin_[i], cj = cos_[j], sj = sin_[j];
+  BondWorld w;
+  w.a1x = ci * bonds_.p1ix[b] - si * bonds_.p1iy[b];
+  w.a1y = si * bonds_.p1ix[b] + ci * bonds_.p1iy[b];
+  w.a2x = ci * bonds_.p2ix[b] - si * bonds_.p2iy[b];
+  w.a2y = si * bonds_.p2ix[b] + ci * bonds_.p2iy[b];
+  w.c1x = cj * bonds_.p1jx[b] - sj * bonds_.p1jy[b];
+  w.c1y = sj * bonds_.p1jx[b] + cj * bonds_.p1jy[b];
+  w.c2x = cj * bonds_.p2jx[b] - sj * bonds_.p2jy[b];
+  w.c2y = sj * bonds_.p2jx[b] + cj * bonds_.p2jy[b];
+  w.dx = domain.wrap_dx(e.x[j] - e.x[i]);
+  w.dy = domain.wrap_dy(e.y[j] - e.y[i]);
+  return w;
+}
+
+void HopkinsContact::add_forces(ElementStore& e, const PairList& pairs, const Domain& domain,
+                                double dt) {
+  if (bond_version_ != bonds_.version() || hist_.size() != pairs.size()) on_rebuild(e, pairs);
+  update_trig(e);
+  // ---- bonds: contiguous loop over the bond table
+  const std::size_t nb = bonds_.size();
+  double* fx = e.fx.data();
+  double* fy = e.fy.data();
+  double* tq = e.torque.data();
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (!bonds_.intact[b]) continue;
+    const std::uint32_t i = bonds_.i[b], j = bonds_.j[b];
+    const BondWorld w = world(e, domain, b);
+    const BondStiffness k{kn_[b], ks_[b]};
+    const BondFrame f = bond_frame(w, k);
+    double chi1 = bonds_.chi1[b], chi2 = bonds_.chi2[b];
+    if (p_.failure) {
+      // cheap pre-check: the tractions are linear, extremes at the span ends
+      const double dn = f.sn2 - f.sn1, ds = f.ss2 - f.ss1;
+      const double n1 = f.sn1 + dn * chi1, n2 = f.sn1 + dn * chi2;
+      const double s1 = f.ss1 + ds * chi1, s2 = f.ss1 + ds * chi2;
+      const double st = sig_t_[b], sc = sig_c_[b];
+      const bool ok = n1 >= -st && n2 >= -st && n1 <= sc && n2 <= sc &&
+                      std::abs(s1) <= tan_phi_ * (n1 + st) && std::abs(s2) <= tan_phi_ * (n2 + st);
+      if (!ok) {
+        const BondFailure r = bond_failure(f, BondStrength{st, sc, tan_phi_}, chi1, chi2, p_.chi_eps);
+        // location: the bond point at chi_at, midway between the two faces
+        const double c = r.chi_at;
+        BondBreakEvent ev;
+        ev.time = time_;
+        ev.x = e.x[i] + 0.5 * ((w.a1x + c * (w.a2x - w.a1x)) + (w.dx + w.c1x + c * (w.c2x - w.c1x)));
+        ev.y = e.y[i] + 0.5 * ((w.a1y + c * (w.a2y - w.a1y)) + (w.dy + w.c1y + c * (w.c2y - w.c1y)));
+        ev.mode = r.mode;
+        ev.id_i = bonds_.id_i[b];
+        ev.id_j = bonds_.id_j[b];
+        ev.full = r.broken;
+        bonds_.record(ev);
+        if (r.broken) {
+          bonds_.intact[b] = 0;
+          bonds_.chi1[b] = bonds_.chi2[b] = c;
+          continue;
+        }
+        chi1 = bonds_.chi1[b] = r.chi1;
+        chi2 = bonds_.chi2[b] = r.chi2;
+      }
+    }
+    const double L = bonds_.width[b];
+    BondForce F = bond_force(w, f, L, chi1, chi2);
+    if (p_.zeta_b > 0) {
+      // viscous damping on the relative velocity at the bond centre c (relative to x_i)
+      const double cx = 0.25 * (w.a1x + w.a2x + w.dx + w.c1x + w.dx + w.c2x);
+      const double cy = 0.25 * (w.a1y + w.a2y + w.dy + w.c1y + w.dy + w.c2y);
+      const double rjx = cx - w.dx, rjy = cy - w.dy;  // c - x_j
+      const double vrx = (e.vx[j] - e.omega[j] * rjy) - (e.vx[i] - e.omega[i] * cy);
+      const double vry = (e.vy[j] + e.omega[j] * rjx) - (e.vy[i] + e.omega[i] * cx);
+      const bool fi = e.is_fixed(i), fj = e.is_fixed(j);
+      const double m_red = fi ? e.mass[j] : fj ? e.mass[i] : e.mass[i] * e.mass[j] / (e.mass[i] + e.mass[j]);
+      const double span = L * (chi2 - chi1);
+      const double cn = 2.0 * p_.zeta_b * std::sqrt(m_red * k.k_n * span);
+      const double cs = 2.0 * p_.zeta_b * std::sqrt(m_red * k.k_s * span);
+      const double vb = vrx * f.bx + vry * f.by, vm = vrx * f.mx + vry * f.my;
+      const double dfx = cn * vb * f.bx + cs * vm * f.mx, dfy = cn * vb * f.by + cs * vm * f.my;
+      F.fx += dfx;
+      F.fy += dfy;
+      F.ti += cx * dfy - cy * dfx;
+      F.tj -= rjx * dfy - rjy * dfx;
+    }
+    fx[i] += F.fx;
+    fy[i] += F.fy;
+    fx[j] -= F.fx;
+    fy[j] -= F.fy;
+    tq[i] += F.ti;
+    tq[j] += F.tj;
+  }
+  // ---- unbonded contacts over the pair list; bonded pairs are skipped
+  const std::size_t np = pairs.size();
+  const bool shifts = pairs.has_shifts();
+  for (std::size_t k = 0; k < np; ++k) {
+    const std::int32_t pb = pair_bond_[k];
+    if (pb >= 0 && bonds_.intact[pb]) continue;
+    const std::uint32_t i = pairs.i[k], j = pairs.j[k];
+    double dx = e.x[j] - e.x[i], dy = e.y[j] - e.y[i];
+    if (shifts) {
+      dx += pairs.shift_x[k];
+      dy += pairs.shift_y[k];
+    }
+    const double ri = e.radius[i], rj = e.radius[j], rs = ri + rj;
+    const double d2 = dx * dx + dy * dy;
+    HopkinsContactHistory& h = hist_[k];
+    if (d2 >= rs * rs) {
+      h = HopkinsContactHistory{};
+      continue;
+    }
+    const bool fi = e.is_fixed(i), fj = e.is_fixed(j);
+    if (fi && fj) continue;
+    const double d = std::sqrt(d2);
+    ContactKinematics kin;
+    kin.nx = dx / d;
+    kin.ny = dy / d;
+    kin.delta = rs - d;
+    const double dvx = e.vx[j] - e.vx[i], dvy = e.vy[j] - e.vy[i];
+    kin.vn = dvx * kin.nx + dvy * kin.ny;
+    kin.vt = -dvx * kin.ny + dvy * kin.nx - (e.omega[i] * ri + e.omega[j] * rj);
+    const double hi = fi ? e.thickness(j) : e.thickness(i);
+    const double hj = fj ? e.thickness(i) : e.thickness(j);
+    const HopkinsContactGeometry g = hopkins_contact_geometry(cp_, ri, rj, hi, hj);
+    const double m_red = fi ? e.mass[j] : fj ? e.mass[i] : e.mass[i] * e.mass[j] / (e.mass[i] + e.mass[j]);
+    const ContactForce F = hopkins_contact_force(cp_, g, kin, ri, rj, m_red, dt, h);
+    fx[i] += F.fx;
+    fy[i] += F.fy;
+    fx[j] -= F.fx;
+    fy[j] -= F.fy;
+    tq[i] += F.ti;
+    tq[j] += F.tj;
+  }
+}
+
+void HopkinsContact::after_substep(ElementStore& e, const PairList& pairs, const Domain& domain,
+                                   double dt) {
+  time_ += dt;
+  if (!p_.ridging || hist_.size() != pairs.size()) return;
+  const std::size_t np = pairs.size();
+  const bool shifts = pairs.has_shifts();
+  bool any = false;
+  for (std::size_t k = 0; k < np; ++k) {
+    const std::int32_t pb = pair_bond_[k];
+    if (pb >= 0 && bonds_.intact[pb]) continue;
+    const std::uint32_t i = pairs.i[k], j = pairs.j[k];
+    double dx = e.x[j] - e.x[i], dy = e.y[j] - e.y[i];
+    if (shifts) {
+      dx += pairs.shift_x[k];
+      dy += pairs.shift_y[k];
+    }
+    const double rs = e.radius[i] + e.radius[j];
+    const double d2 = dx * dx + dy * dy;
+    if (d2 >= rs * rs) continue;
+    const bool fi = e.is_fixed(i), fj = e.is_fixed(j);
+    if (fi && fj) continue;
+    const double hi = fi ? e.thickness(j) : e.thickness(i);
+    const double hj = fj ? e.thickness(i) : e.thickness(j);
+    const HopkinsContactGeometry g = hopkins_contact_geometry(cp_, e.radius[i], e.radius[j], hi, hj);
+    const double dA = hopkins_ridge_area_loss(g, rs - std::sqrt(d2), hist_[k]);
+    if (dA <= 0) continue;
+    if (!any) {
+      dA_.assign(e.size(), 0.0);
+      any = true;
+    }
+    // share: the thinner element loses more; a coast element loses nothing
+    const double wi = fi ? 0.0 : fj ? 1.0 : ridge_share_i(hi, hj);
+    dA_[i] += wi * dA;
+    dA_[j] += (1.0 - wi) * dA;
+    ridged_area_ += dA;
+  }
+  if (!any) return;
+  dr_.assign(e.size(), 0.0);
+  for (std::size_t n = 0; n < e.size(); ++n) {
+    if (dA_[n] == 0) continue;
+    const double a = e.ice_area[n] - dA_[n];
+    if (!(a > 0))
+      throw InstabilityError("ridging removed all ice area of element id " +
+                             std::to_string(e.id[n]) + " (area " + std::to_string(e.ice_area[n]) +
+                             " m2, loss " + std::to_string(dA_[n]) +
+                             " m2 in one sub-step): reduce the sub-step (dynamics.cfl) or raise "
+                             "contact.hopkins.c_r");
+    e.ice_area[n] = a;  // ice and snow volume unchanged: thickness grows
+    const double r = std::sqrt(e.eta[n] * a / constants::kPi);
+    dr_[n] = e.radius[n] - r;
+    e.radius[n] = r;
+  }
+  // the radii took up part of the plastic overlap: keep each pair's elastic overlap unchanged
+  for (std::size_t k = 0; k < np; ++k) {
+    HopkinsContactHistory& h = hist_[k];
+    if (h.delta_p <= 0) continue;
+    h.delta_p = std::max(0.0, h.delta_p - dr_[pairs.i[k]] - dr_[pairs.j[k]]);
+  }
+  e.update_mass();
+}
+
+double HopkinsContact::max_stiffness(const ElementStore& e) const {
+  double k = 0;
+  if (bond_version_ == bonds_.version()) {
+    for (std::size_t b = 0; b < bonds_.size(); ++b) {
+      if (!bonds_.intact[b]) continue;
+      const double span = bonds_.width[b] * (bonds_.chi2[b] - bonds_.chi1[b]);
+      k = std::max(k, std::max(kn_[b], ks_[b]) * span);
+    }
+  } else {
+    for (std::size_t b = 0; b < bonds_.size(); ++b) {
+      if (!bonds_.intact[b]) continue;
+      const BondStiffness s = stiffness(b);
+      k = std::max(k, std::max(s.k_n, s.k_s) * bonds_.width[b] * (bonds_.chi2[b] - bonds_.chi1[b]));
+    }
+  }
+  // unbonded: L_c k_e = 4 r_i r_j / (r_i + r_j)^2 E min(h) <= E h_max
+  double hmax = 0;
+  for (std::size_t n = 0; n < e.size(); ++n)
+    if (!e.is_fixed(n)) hmax = std::max(hmax, e.thickness(n));
+  return std::max(k, p_.E * hmax);
+}
+
+double HopkinsContact::elastic_energy(const ElementStore& e, const Domain& domain) const {
+  // local trig (const)
+  double u = 0;
+  auto* self = const_cast<HopkinsContact*>(this);
+  self->update_trig(e);
+  for (std::size_t b = 0; b < bonds_.size(); ++b) {
+    if (!bonds_.intact[b]) continue;
+    const BondStiffness k = stiffness(b);
+    const BondFrame f = bond_frame(world(e, domain, b), k);
+    u += bond_energy(f, k, bonds_.width[b], bonds_.chi1[b], bonds_.chi2[b]);
+  }
+  return u;
+}
+
+}  // namespace floes

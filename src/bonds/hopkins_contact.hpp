@@ -1,0 +1,107 @@
+#pragma once
+// The `hopkins` ContactModel (PHYSICS §4 and §5): Hopkins bonds for bonded pairs (a contiguous
+// loop over the BondTable), the unbonded elastic-plastic contact with Coulomb friction for
+// every other touching pair of the PairList, ridging after the position update, and bond
+// failure (partial and full) checked at both ends of the intact span every sub-step.
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "bonds/bond_table.hpp"
+#include "contact/contact_model.hpp"
+#include "contact/hopkins_bond.hpp"
+#include "contact/hopkins_ridge.hpp"
+
+namespace floes {
+
+class Schema;
+class Config;
+
+enum class BondCalibration { Hexagonal, Direct };
+enum class StrengthLaw { Constant, PowerLaw };
+
+/// Parameters of the hopkins contact model (config keys contact.hopkins.*).
+struct HopkinsParams {
+  double E = 1.0e9;      // continuum Young's modulus of the ice, Pa
+  double nu = 0.3;       // continuum Poisson ratio, 1
+  BondCalibration calibration = BondCalibration::Hexagonal;
+  double sigma_t0 = 5.0e5;   // tensile strength, Pa (sigma_t = sigma_t0 h_b, N m-1)
+  double sigma_c0 = 2.5e6;   // compressive strength, Pa
+  double friction_angle = 0.5235987755982988;  // Mohr-Coulomb friction angle phi, rad
+  StrengthLaw strength = StrengthLaw::Constant;
+  double strength_h_ref = 1.0;       // reference thickness of the power law, m
+  double strength_exponent = -0.5;   // n in sigma = sigma_0 (h_b / h_ref)^n, 1
+  double zeta_b = 0.2;   // bond damping ratio of the pair's critical damping, 1
+  double chi_eps = 1e-3; // the bond breaks when chi2 - chi1 < chi_eps, 1
+  bool failure = true;   // false: bonds never fail (calibration, elastic tests)
+  double mu = 0.5;       // Coulomb friction of unbonded contacts, 1
+  double c_r = 2.6e4;    // ridging strength per unit thickness, N m-2
+  double zeta_c = 0.2;   // damping ratio of unbonded contacts, 1
+  bool ridging = true;   // false: unbonded contacts stay elastic (no plastic overlap)
+
+  double shear_modulus() const { return E / (2.0 * (1.0 + nu)); }  // Pa
+  HopkinsContactParams contact_params() const { return {E, shear_modulus(), c_r, mu, zeta_c}; }
+};
+
+class HopkinsContact final : public ContactModel {
+ public:
+  explicit HopkinsContact(const HopkinsParams& p);
+
+  /// Declares contact.hopkins.{E, nu, calibration, sigma_t0, sigma_c0, friction_angle, strength,
+  /// strength_h_ref, strength_exponent, zeta_b, chi_eps, failure, mu, c_r, zeta_c, ridging,
+  /// bond_gap}.
+  static void declare_config(Schema& schema);
+  /// Reads and cross-checks the keys (throws ConfigError naming the key).
+  static HopkinsParams params_from_config(const Config& config);
+
+  std::string_view name() const override { return "hopkins"; }
+  void on_rebuild(const ElementStore& elements, const PairList& pairs) override;
+  void add_forces(ElementStore& elements, const PairList& pairs, const Domain& domain,
+                  double dt) override;
+  double max_stiffness(const ElementStore& elements) const override;
+  void after_substep(ElementStore& elements, const PairList& pairs, const Domain& domain,
+                     double dt) override;
+
+  BondTable& bonds() { return bonds_; }
+  const BondTable& bonds() const { return bonds_; }
+  const HopkinsParams& params() const { return p_; }
+
+  /// Model time stamped on failure events (s). after_substep advances it by dt; the Model may
+  /// set it to its clock at any time.
+  void set_time(double t) { time_ = t; }
+  double time() const { return time_; }
+
+  /// Per-bond stiffnesses and strengths derived from the parameters and h_b, L, l0.
+  BondStiffness stiffness(std::size_t bond) const;
+  BondStrength strength(std::size_t bond) const;
+
+  /// Elastic energy stored in the intact bonds (J), and in unbonded contacts' normal springs.
+  double elastic_energy(const ElementStore& elements, const Domain& domain) const;
+  /// Ice area removed by ridging since construction (m2).
+  double ridged_area() const { return ridged_area_; }
+  /// Per-pair plastic overlap of the current pair list (m), aligned with the PairList.
+  const std::vector<HopkinsContactHistory>& pair_history() const { return hist_; }
+
+ private:
+  void refresh_bond_constants();
+  void update_trig(const ElementStore& e);
+  BondWorld world(const ElementStore& e, const Domain& domain, std::size_t b) const;
+
+  HopkinsParams p_;
+  HopkinsContactParams cp_;
+  double tan_phi_;
+  BondTable bonds_;
+  // derived per-bond constants (valid for bonds_.version() == bond_version_)
+  std::vector<double> kn_, ks_, sig_t_, sig_c_;
+  std::uint64_t bond_version_ = ~0ull;
+  // per-pair state aligned with the PairList given to on_rebuild
+  std::vector<IdPair> keys_;
+  std::vector<HopkinsContactHistory> hist_;
+  std::vector<std::int32_t> pair_bond_;  // bond index of the pair, -1 when not bonded
+  // scratch
+  std::vector<double> cos_, sin_, dA_, dr_;
+  double time_ = 0;
+  double ridged_area_ = 0;
+};
+
+}  // namespace floes
