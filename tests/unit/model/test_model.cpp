@@ -1,0 +1,134 @@
+// Model: the documented order of a coupling step, sub-stepping from the stable step, free
+// drift through the whole configuration path (D1 at scene level), momentum conservation of
+// contacts, the instability guard.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "core/config.hpp"
+#include "core/error.hpp"
+#include "model/model.hpp"
+
+using namespace floes;
+
+namespace {
+
+std::string temp_file(const std::string& name, const std::string& text) {
+  const std::string path = testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+Config make_config(const std::string& yaml) {
+  static Schema schema = [] {
+    Schema s;
+    Model::declare_config(s);
+    return s;
+  }();
+  return Config::from_yaml(schema, yaml, "test.yaml");
+}
+
+// A 200 km box without land holding the elements of an element file.
+std::string scene(const std::string& element_file, const std::string& extra) {
+  return "grid: {nx: 10, ny: 10, dx: 20 km, dy: 20 km}\n"
+         "packing: {kind: file, file: " + element_file + "}\n" + extra;
+}
+
+}  // namespace
+
+TEST(Model, CouplingStepOrderIsTheDocumentedOne) {
+  const std::string f = temp_file("one.txt", "x y r thickness\n100e3 100e3 5e3 1.0\n");
+  Model m(make_config(scene(f, "contact: {model: none}\n")));
+  m.advance(3600.0);
+  const std::vector<Stage> expected = {Stage::Import,   Stage::SampleForcing, Stage::Thermodynamics,
+                                       Stage::Dynamics, Stage::Remap,         Stage::Export};
+  EXPECT_EQ(m.last_stages(), expected);
+  EXPECT_DOUBLE_EQ(m.time(), 3600.0);
+}
+
+TEST(Model, FreeDriftThroughTheConfiguration) {
+  // D1: one 2 m thick element, 10 m/s wind, no current, f-plane at 80 N.
+  const std::string f = temp_file("drift.txt", "x y r thickness\n100e3 100e3 5e3 2.0\n");
+  Model m(make_config(scene(f,
+                            "contact: {model: none}\n"
+                            "forcing: {wind: {kind: uniform, u: 10 m/s, v: 0}}\n"
+                            "dynamics: {coriolis: f_plane, latitude: 80, max_substep: 600 s}\n"
+                            "domain: {periodic_x: true, periodic_y: true}\n")));
+  for (int h = 0; h < 5 * 24; ++h) m.advance(3600.0);
+  const double vx = m.elements().vx[0], vy = m.elements().vy[0];
+  const double rho_h = 917.0 * 2.0, f_cor = 2 * 7.292e-5 * std::sin(80.0 * M_PI / 180.0);
+  const double tau = 1.3 * 1.2e-3 * 100.0, rc = 1026.0 * 5.5e-3;
+  double lo = 0, hi = 5;
+  for (int it = 0; it < 200; ++it) {
+    const double s = 0.5 * (lo + hi);
+    (s * std::hypot(rc * s, rho_h * f_cor) > tau ? hi : lo) = s;
+  }
+  const double speed = 0.5 * (lo + hi), angle = std::atan2(rho_h * f_cor, rc * speed);
+  EXPECT_NEAR(std::hypot(vx, vy) / speed, 1.0, 0.005);
+  EXPECT_NEAR(-std::atan2(vy, vx) / angle, 1.0, 0.005);
+  EXPECT_EQ(m.stats().last_substeps, 6);  // 3600 s in sub-steps of at most 600 s
+}
+
+TEST(Model, SubstepsFollowTheStableStep) {
+  const std::string f = temp_file("pair.txt",
+                                  "x y r thickness vx\n90e3 100e3 5e3 1.0 0.5\n"
+                                  "110e3 100e3 5e3 1.0 -0.5\n");
+  Model m(make_config(scene(f,
+                            "contact: {model: hooke, hooke: {kn: 1e8, mu: 0.3}}\n"
+                            "dynamics: {ocean_drag: false, coriolis: none, cfl: 0.1}\n")));
+  const double mass = m.elements().mass[0];
+  const double dt_stable = 0.1 * std::sqrt(0.5 * mass / 1e8);
+  EXPECT_NEAR(m.stable_substep() / dt_stable, 1.0, 1e-12);
+  m.advance(3600.0);
+  EXPECT_EQ(m.stats().last_substeps, static_cast<int>(std::ceil(3600.0 / dt_stable)));
+}
+
+TEST(Model, ContactsConserveMomentum) {
+  // Two elements collide head-on and obliquely without drag: total momentum is conserved to
+  // round-off (pair forces are equal and opposite).
+  const std::string f = temp_file("coll.txt",
+                                  "x y r thickness vx vy\n95e3 100e3 5e3 1.0 0.3 0.05\n"
+                                  "106e3 103e3 4e3 2.0 -0.2 0.0\n");
+  Model m(make_config(scene(f,
+                            "contact: {model: hooke, hooke: {kn: 1e8, mu: 0.3}}\n"
+                            "dynamics: {ocean_drag: false, coriolis: none}\n")));
+  auto momentum = [&m](double& px, double& py) {
+    px = py = 0;
+    for (std::size_t i = 0; i < m.elements().size(); ++i) {
+      px += m.elements().mass[i] * m.elements().vx[i];
+      py += m.elements().mass[i] * m.elements().vy[i];
+    }
+  };
+  double px0, py0, px1, py1;
+  momentum(px0, py0);
+  for (int h = 0; h < 12; ++h) m.advance(3600.0);
+  momentum(px1, py1);
+  const double scale = std::hypot(px0, py0);
+  EXPECT_NEAR((px1 - px0) / scale, 0.0, 1e-12);
+  EXPECT_NEAR((py1 - py0) / scale, 0.0, 1e-12);
+  // They did touch: the velocities changed.
+  EXPECT_GT(std::fabs(m.elements().vx[0] - 0.3), 1e-3);
+}
+
+TEST(Model, InstabilityIsCaughtWithElementAndPlace) {
+  // A sub-step far past the stable limit blows up; the guard stops with id and position.
+  const std::string f = temp_file("blow.txt",
+                                  "x y r thickness\n95e3 100e3 5e3 1.0\n104e3 100e3 5e3 1.0\n");
+  Model m(make_config(scene(f,
+                            "contact: {model: hooke, hooke: {kn: 1e12, damping_ratio: 0}}\n"
+                            "dynamics: {ocean_drag: false, coriolis: none, cfl: 0.5, "
+                            "max_speed: 5 m/s}\n")));
+  // Bypass the stable estimate by asking for a huge cfl is not possible (cfl <= 0.5), so the
+  // overlap of 1 km with this stiffness simply launches the pair: the guard must fire.
+  try {
+    m.advance(3600.0);
+    FAIL() << "no instability reported";
+  } catch (const InstabilityError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("element id"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("(x, y)"), std::string::npos) << msg;
+  }
+}
