@@ -1,0 +1,1 @@
+add_floes_test(test_bond_table SOURCES test_bond_table.cpp DEPS floes_bonds LABELS unit)

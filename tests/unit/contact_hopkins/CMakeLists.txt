@@ -1,0 +1,1 @@
+add_floes_test(test_hopkins_kernels SOURCES test_hopkins_kernels.cpp DEPS floes_bonds LABELS unit)
