@@ -1,0 +1,4 @@
+add_floes_test(test_power_diagram SOURCES test_power_diagram.cpp DEPS floes_elements LABELS unit
+               TIMEOUT 120)
+add_floes_test(test_packing SOURCES test_packing.cpp DEPS floes_elements LABELS unit TIMEOUT 120)
+add_floes_test(test_element_file SOURCES test_element_file.cpp DEPS floes_elements LABELS unit)
