@@ -26,14 +26,7 @@ void check(const ElementStore& e, const InverseMass& inv) {
   }
 }
 
-// Wrap one coordinate that left [lo, lo + L) by less than one period.
-inline double wrap_once(double x, double lo, double hi, double length) {
-  x += x < lo ? length : 0.0;
-  x -= x >= hi ? length : 0.0;
-  return x;
-}
-
-template <bool kWrapX, bool kWrapY, bool kKick>
+template <bool kKick>
 double kick_drift_loop(ElementStore& e, const InverseMass& inv, const Domain& d, double dtk,
                        double dtd) {
   const std::size_t n = e.size();
@@ -49,7 +42,6 @@ double kick_drift_loop(ElementStore& e, const InverseMass& inv, const Domain& d,
   const double* __restrict im = inv.inv_mass.data();
   const double* __restrict ii = inv.inv_inertia.data();
   const double* __restrict mob = inv.mobile.data();
-  const double lx = d.length_x(), ly = d.length_y();
   double v2max = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     double u = vx[k], v = vy[k], w = om[k];
@@ -68,25 +60,14 @@ double kick_drift_loop(ElementStore& e, const InverseMass& inv, const Domain& d,
       v *= mob[k];
       w *= mob[k];
     }
-    double xn = x[k] + dtd * u, yn = y[k] + dtd * v;
-    if constexpr (kWrapX) xn = wrap_once(xn, d.xmin, d.xmax, lx);
-    if constexpr (kWrapY) yn = wrap_once(yn, d.ymin, d.ymax, ly);
-    x[k] = xn;
-    y[k] = yn;
+    x[k] += dtd * u;
+    y[k] += dtd * v;
     th[k] += dtd * w;
     v2max = std::max(v2max, u * u + v * v);
   }
   return dtd * std::sqrt(v2max);
 }
 
-template <bool kKick>
-double dispatch(ElementStore& e, const InverseMass& inv, const Domain& d, double dtk,
-                double dtd) {
-  if (d.periodic_x && d.periodic_y) return kick_drift_loop<true, true, kKick>(e, inv, d, dtk, dtd);
-  if (d.periodic_x) return kick_drift_loop<true, false, kKick>(e, inv, d, dtk, dtd);
-  if (d.periodic_y) return kick_drift_loop<false, true, kKick>(e, inv, d, dtk, dtd);
-  return kick_drift_loop<false, false, kKick>(e, inv, d, dtk, dtd);
-}
 }  // namespace
 
 void half_kick_explicit(ElementStore& e, const InverseMass& inv, double dt_half) {
@@ -116,7 +97,7 @@ void half_kick_explicit(ElementStore& e, double dt_half) {
 
 double drift(ElementStore& e, const InverseMass& inv, const Domain& d, double dt) {
   check(e, inv);
-  return dispatch<false>(e, inv, d, 0.0, dt);
+  return kick_drift_loop<false>(e, inv, d, 0.0, dt);
 }
 
 double drift(ElementStore& e, const Domain& d, double dt) {
@@ -128,7 +109,12 @@ double drift(ElementStore& e, const Domain& d, double dt) {
 double kick_drift(ElementStore& e, const InverseMass& inv, const Domain& d, double dt_kick,
                   double dt_drift) {
   check(e, inv);
-  return dispatch<true>(e, inv, d, dt_kick, dt_drift);
+  return kick_drift_loop<true>(e, inv, d, dt_kick, dt_drift);
+}
+
+void wrap_positions(ElementStore& e, const Domain& d) {
+  if (!d.periodic_x && !d.periodic_y) return;
+  for (std::size_t k = 0; k < e.size(); ++k) d.wrap_position(e.x[k], e.y[k]);
 }
 
 double kinetic_energy(const ElementStore& e) {

@@ -1,7 +1,11 @@
 #pragma once
 // Explicit velocity-Verlet pieces for lab scenes (PHYSICS §2 without drag and Coriolis):
 //   half kick  v += (dt/2) F / m,  omega += (dt/2) torque / I
-//   drift      x += dt v,          theta += dt omega,  periodic positions wrapped
+//   drift      x += dt v,          theta += dt omega
+// Periodic positions are NOT wrapped here: NeighborList::build wraps them, because the image
+// shifts of its pair list are valid only while no position jumps by a period. Between builds
+// an element is at most skin / 2 outside the domain; wrap_positions() wraps explicitly (for
+// output), after which the pair list must be rebuilt.
 // Fixed elements never move: their inverse mass and inertia are 0 and a mobility mask of 0
 // multiplies their velocity, so the loops carry no per-element branch.
 // One sub-step is  half_kick, drift, (forces), half_kick.  kick_drift fuses the second half
@@ -29,14 +33,17 @@ void half_kick_explicit(ElementStore& elements, const InverseMass& inv, double d
 /// Same, deriving the inverse masses on the fly (convenient, slower).
 void half_kick_explicit(ElementStore& elements, double dt_half);
 
-/// x += dt v, theta += dt omega for mobile elements; positions wrapped into the domain along
-/// periodic directions. Returns dt * max |v| (m), a bound on any element's displacement, for
-/// NeighborList::needs_rebuild.
+/// x += dt v, theta += dt omega for mobile elements (no wrapping, see above). Returns
+/// dt * max |v| (m), a bound on any element's displacement, for NeighborList::needs_rebuild.
 double drift(ElementStore& elements, const Domain& domain, double dt);
 double drift(ElementStore& elements, const InverseMass& inv, const Domain& domain, double dt);
 
+/// Map every position into the domain along its periodic directions (invalidates the image
+/// shifts of a pair list built before: rebuild after calling this).
+void wrap_positions(ElementStore& elements, const Domain& domain);
+
 /// Fused: v += dt_kick F / m, omega += dt_kick torque / I, then x += dt_drift v,
-/// theta += dt_drift omega, wrap; F, torque are then cleared for the next force pass.
+/// theta += dt_drift omega (no wrapping); F, torque are then cleared for the next force pass.
 /// Returns dt_drift * max |v| (m).
 double kick_drift(ElementStore& elements, const InverseMass& inv, const Domain& domain,
                   double dt_kick, double dt_drift);

@@ -94,6 +94,12 @@ const std::vector<std::size_t>& NeighborList::build(ElementStore& e, const Domai
     return perm_;
   }
 
+  // Periodic positions are wrapped here, and only here: the image shifts stored with the
+  // pairs stay valid until the next build only if no position jumps by a period in between.
+  if (domain.periodic_x || domain.periodic_y) {
+    for (std::size_t k = 0; k < n; ++k) domain.wrap_position(e.x[k], e.y[k]);
+  }
+
   // Cells at least as wide as the largest cutoff 2 r_max + skin; at most ~4 N cells.
   const double r_max = *std::max_element(e.radius.begin(), e.radius.end());
   const double cut_max = 2.0 * r_max + params_.skin;

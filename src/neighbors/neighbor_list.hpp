@@ -10,7 +10,10 @@
 //    ARCHITECTURE "Parallelism"), the image shift is added to x_j, y_j;
 //  * pairs are grouped by i in ascending local index (CSR: pairs of element e are
 //    k in [offset[e], offset[e+1]));
-//  * at each build the elements are first reordered along a Morton (Z-order) curve of their
+//  * at each build, positions are first wrapped into the domain along periodic directions
+//    (only here: between builds a position may leave the domain by up to skin / 2, and the
+//    stored image shifts stay valid because no position jumps by a period);
+//  * then the elements are first reordered along a Morton (Z-order) curve of their
 //    cell so that neighbors are near in memory; the permutation is applied to every field of
 //    the ElementStore through ElementStore::reorder and is returned to the caller.
 #include <cstddef>
@@ -32,7 +35,7 @@ class NeighborList {
  public:
   explicit NeighborList(NeighborParams params = {});
 
-  /// Reorder the elements (if params.reorder) and rebuild the pair list.
+  /// Wrap periodic positions, reorder the elements (if params.reorder), rebuild the pair list.
   /// Returns the permutation applied to the store (new element k = old element perm[k]);
   /// the identity when reorder is off. Throws floes::Error when a periodic length is shorter
   /// than twice the largest cutoff (the nearest image would not be unique).

@@ -108,7 +108,7 @@ TEST_P(NeighborCases, StaysCompleteAcrossRebuildsWithMotion) {
       if (e.is_fixed(k)) continue;
       e.x[k] += vel[e.id[k]].first + 0.002 * g(rng);
       e.y[k] += vel[e.id[k]].second + 0.002 * g(rng);
-      d.wrap_position(e.x[k], e.y[k]);
+      // No wrapping between builds (as in the model loop): NeighborList::build wraps.
     }
     // needs_rebuild is exactly "some element moved more than skin/2 since the build".
     double worst = 0;
@@ -124,8 +124,17 @@ TEST_P(NeighborCases, StaysCompleteAcrossRebuildsWithMotion) {
       remember();
       ASSERT_EQ(listed_pairs(e, nl.pairs(), d, skin), brute_force_pairs(e, d, skin));
     } else {
-      // Between builds, every pair within contact range (skin 0) is listed.
+      // Between builds, every pair within contact range (skin 0) is listed, and each listed
+      // pair's stored image shift still gives the nearest image.
       const IdPairs listed = listed_pairs(e, nl.pairs(), d, 1e9);
+      const PairList& p = nl.pairs();
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        const double raw_x = e.x[p.j[k]] - e.x[p.i[k]], raw_y = e.y[p.j[k]] - e.y[p.i[k]];
+        const double sx = p.has_shifts() ? p.shift_x[k] : 0.0;
+        const double sy = p.has_shifts() ? p.shift_y[k] : 0.0;
+        ASSERT_NEAR(raw_x + sx, d.wrap_dx(raw_x), 1e-9) << "stale x shift at step " << step;
+        ASSERT_NEAR(raw_y + sy, d.wrap_dy(raw_y), 1e-9) << "stale y shift at step " << step;
+      }
       for (const auto& pr : brute_force_pairs(e, d, 0.0)) {
         ASSERT_TRUE(std::binary_search(listed.begin(), listed.end(), pr))
             << "missing pair " << pr.first << "," << pr.second << " at step " << step;
