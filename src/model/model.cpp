@@ -8,6 +8,7 @@
 #include "contact/hooke.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
+#include "model/coupling_fields.hpp"
 #include "model/integrator.hpp"
 #include "model/scene_setup.hpp"
 
@@ -17,6 +18,10 @@ void Model::declare_config(Schema& s) {
   Grid::declare_config(s);
   declare_velocity_field_config(s);
   declare_scene_config(s);
+  s.add_choice("forcing.source", "analytic", {"analytic", "coupled"},
+               "where winds, currents and the atmosphere/ocean state come from: the analytic "
+               "fields of forcing.wind/forcing.ocean, or import fields set by a coupler or the "
+               "driver's data models (So_u, Sa_u, ...)");
   s.add_bool("domain.periodic_x", false, "periodic boundary in x (the grid's extent is the period)");
   s.add_bool("domain.periodic_y", false, "periodic boundary in y (the grid's extent is the period)");
 
@@ -77,6 +82,10 @@ Model::Model(const Config& cfg) : grid_(Grid::from_config(cfg)) {
   air_.c_air = cfg.get_double("dynamics.c_air");
   ocean_.c_water = cfg.get_double("dynamics.c_water");
   ocean_.turning_angle = cfg.get_double("dynamics.turning_angle") * constants::kPi / 180.0;
+  coupled_ = cfg.get_string("forcing.source") == "coupled";
+  for (const auto& f : import_field_info()) imports_.emplace_back(grid_.size(), f.default_value);
+  imports_set_.assign(import_field_info().size(), 0);
+  for (const auto& f : export_field_info()) exports_.emplace_back(grid_.size(), f.default_value);
   wind_ = make_wind_field(cfg, domain_);
   current_ = make_current_field(cfg, domain_);
 
@@ -92,7 +101,11 @@ Model::Model(const Config& cfg) : grid_(Grid::from_config(cfg)) {
   kick_kind_ = drag ? (coriolis ? KickKind::DragCoriolis : KickKind::Drag)
                     : (coriolis ? KickKind::Coriolis : KickKind::Explicit);
   geostrophic_tilt_ = coriolis && cfg.get_string("dynamics.tilt") == "geostrophic" &&
-                      !current_->is_zero();
+                      (coupled_ || !current_->is_zero());
+  if (coupled_ && (cfg.is_set("forcing.wind.kind") || cfg.is_set("forcing.ocean.kind"))) {
+    cfg.fail("forcing.source", "is 'coupled': winds and currents come from the import fields, "
+                               "so forcing.wind.kind / forcing.ocean.kind must not be set");
+  }
 
   const std::string& contact = cfg.get_string("contact.model");
   if (contact == "hooke") {
@@ -157,16 +170,30 @@ void Model::sample_forcing() {
   fext_y_.resize(n);
   coriolis_.resize(n);
   mobile_.resize(n);
+  tau_air_x_.resize(n);
+  tau_air_y_.resize(n);
   for (std::size_t i = 0; i < n; ++i) mobile_[i] = elements_.is_fixed(i) ? 0 : 1;
-  current_->sample(time_, n, elements_.x.data(), elements_.y.data(), uw_.data(), vw_.data());
-  // Air stress (absolute wind) is constant over the coupling step: τ_a A, N.
-  wind_->sample(time_, n, elements_.x.data(), elements_.y.data(), fext_x_.data(),
-                fext_y_.data());
+  std::vector<double> dhdx, dhdy;
+  if (coupled_) {
+    sampler_.build(grid_, elements_);
+    uw_ = sampler_.sample(import_field("So_u"));
+    vw_ = sampler_.sample(import_field("So_v"));
+    fext_x_ = sampler_.sample(import_field("Sa_u"));
+    fext_y_ = sampler_.sample(import_field("Sa_v"));
+    if (slope_imported()) {
+      dhdx = sampler_.sample(import_field("So_dhdx"));
+      dhdy = sampler_.sample(import_field("So_dhdy"));
+    }
+  } else {
+    current_->sample(time_, n, elements_.x.data(), elements_.y.data(), uw_.data(), vw_.data());
+    wind_->sample(time_, n, elements_.x.data(), elements_.y.data(), fext_x_.data(),
+                  fext_y_.data());
+  }
+  // Air stress (absolute wind) is constant over the coupling step: force τ_a A, N.
   for (std::size_t i = 0; i < n; ++i) {
-    double tx, ty;
-    air_stress(air_, fext_x_[i], fext_y_[i], tx, ty);
-    fext_x_[i] = tx * elements_.ice_area[i];
-    fext_y_[i] = ty * elements_.ice_area[i];
+    air_stress(air_, fext_x_[i], fext_y_[i], tau_air_x_[i], tau_air_y_[i]);
+    fext_x_[i] = tau_air_x_[i] * elements_.ice_area[i];
+    fext_y_[i] = tau_air_y_[i] * elements_.ice_area[i];
   }
   if (coriolis_from_grid_) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -177,9 +204,15 @@ void Model::sample_forcing() {
   } else {
     std::fill(coriolis_.begin(), coriolis_.end(), f_plane_);
   }
-  // Sea-surface tilt from geostrophy: f k×u_w = −g ∇η, so −m g ∇η = m f k×u_w
-  // (PHYSICS §3 wrote −m f k×u_w; that sign would push ice against a geostrophic current).
-  if (geostrophic_tilt_) {
+  if (!dhdx.empty()) {
+    // Imported sea-surface slope: −m g ∇η.
+    for (std::size_t i = 0; i < n; ++i) {
+      fext_x_[i] -= elements_.mass[i] * constants::kGravity * dhdx[i];
+      fext_y_[i] -= elements_.mass[i] * constants::kGravity * dhdy[i];
+    }
+  } else if (geostrophic_tilt_) {
+    // Geostrophic estimate: f k×u_w = −g ∇η, so −m g ∇η = m f k×u_w
+    // (PHYSICS §3 wrote −m f k×u_w; that sign would push ice against a geostrophic current).
     for (std::size_t i = 0; i < n; ++i) {
       const double mf = elements_.mass[i] * coriolis_[i];
       fext_x_[i] += -mf * vw_[i];
@@ -188,10 +221,86 @@ void Model::sample_forcing() {
   }
 }
 
+bool Model::slope_imported() const {
+  const auto& info = import_field_info();
+  for (std::size_t k = 0; k < info.size(); ++k) {
+    if ((info[k].name == "So_dhdx" || info[k].name == "So_dhdy") && imports_set_[k]) return true;
+  }
+  return false;
+}
+
+namespace {
+std::size_t field_index(const std::vector<CouplingFieldInfo>& info, const std::string& name,
+                        const char* kind) {
+  for (std::size_t k = 0; k < info.size(); ++k) {
+    if (info[k].name == name) return k;
+  }
+  std::string list;
+  for (const auto& f : info) list += (list.empty() ? "" : ", ") + f.name;
+  throw Error(std::string("'") + name + "' is not a floes " + kind + " field; the " + kind +
+              " fields are: " + list);
+}
+}  // namespace
+
+std::vector<double>& Model::import_field(const std::string& name) {
+  const std::size_t k = field_index(import_field_info(), name, "import");
+  imports_set_[k] = 1;
+  return imports_[k];
+}
+const std::vector<double>& Model::import_field(const std::string& name) const {
+  return imports_[field_index(import_field_info(), name, "import")];
+}
+const std::vector<double>& Model::export_field(const std::string& name) const {
+  return exports_[field_index(export_field_info(), name, "export")];
+}
+
+void Model::accumulate_ocean_stress(double weight) {
+  const std::size_t n = elements_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    double tx, ty;
+    ocean_stress(ocean_, uw_[i], vw_[i], elements_.vx[i], elements_.vy[i], tx, ty);
+    tau_ocean_x_[i] += weight * tx;
+    tau_ocean_y_[i] += weight * ty;
+  }
+}
+
+void Model::remap_and_export() {
+  weights_.build(grid_, elements_);
+  grid_ice_ = remap_ice_state(grid_, elements_, weights_);
+  const std::size_t nc = grid_.size(), n = elements_.size();
+  // Over-ice means of element quantities: Σ_e w_ec A_e q_e / a_c.
+  std::vector<double> aq(n);
+  auto over_ice = [&](const std::vector<double>& q, double sign, std::vector<double>& out) {
+    for (std::size_t i = 0; i < n; ++i) aq[i] = elements_.ice_area[i] * q[i];
+    const std::vector<double> g = weights_.to_grid(aq);
+    for (std::size_t c = 0; c < nc; ++c) {
+      out[c] = grid_ice_.ice_area[c] > 0 ? sign * g[c] / grid_ice_.ice_area[c] : 0.0;
+    }
+  };
+  auto& ex = exports_;
+  const auto idx = [](const char* name) { return field_index(export_field_info(), name, "export"); };
+  for (std::size_t c = 0; c < nc; ++c) {
+    ex[idx("Si_ifrac")][c] = grid_ice_.concentration[c];
+    ex[idx("Si_vice")][c] = grid_ice_.ice_volume[c] / grid_.cell_area(c);
+    ex[idx("Si_vsno")][c] = grid_ice_.snow_volume[c] / grid_.cell_area(c);
+  }
+  over_ice(elements_.surface_temperature, 1.0, ex[idx("Si_t")]);
+  if (tau_air_x_.size() == n) {
+    over_ice(tau_air_x_, 1.0, ex[idx("Faii_taux")]);
+    over_ice(tau_air_y_, 1.0, ex[idx("Faii_tauy")]);
+  }
+  if (tau_ocean_x_.size() == n) {
+    // Fioi_tau*: the stress of the ice on the ocean, the opposite of the ocean's on the ice.
+    over_ice(tau_ocean_x_, -1.0, ex[idx("Fioi_taux")]);
+    over_ice(tau_ocean_y_, -1.0, ex[idx("Fioi_tauy")]);
+  }
+}
+
 void Model::rebuild_neighbors() {
   if (!neighbors_) return;
   const std::vector<std::size_t>& perm = neighbors_->build(elements_, domain_);
   auto permute = [&perm](auto& v) {
+    if (v.size() != perm.size()) return;  // not in use
     auto old = v;
     for (std::size_t k = 0; k < perm.size(); ++k) v[k] = old[perm[k]];
   };
@@ -202,6 +311,10 @@ void Model::rebuild_neighbors() {
     permute(fext_y_);
     permute(coriolis_);
     permute(mobile_);
+    permute(tau_air_x_);
+    permute(tau_air_y_);
+    permute(tau_ocean_x_);
+    permute(tau_ocean_y_);
   }
   contact_->on_rebuild(elements_, neighbors_->pairs());
   needs_rebuild_ = false;
@@ -240,6 +353,9 @@ void Model::run_dynamics(double dt_couple) {
     k.omega = elements_.omega.data();
     return k;
   };
+  tau_ocean_x_.assign(n, 0.0);
+  tau_ocean_y_.assign(n, 0.0);
+  const bool drag = kick_kind_ == KickKind::Drag || kick_kind_ == KickKind::DragCoriolis;
   for (int s = 0; s < nsub; ++s) {
     half_kick(kick_kind_, ocean_, kick_arrays(), 0.5 * dt);
     const double moved = drift(elements_, domain_, dt);
@@ -249,6 +365,7 @@ void Model::run_dynamics(double dt_couple) {
     compute_forces(dt);
     half_kick(kick_kind_, ocean_, kick_arrays(), 0.5 * dt);
     if (contact_) contact_->after_substep(elements_, neighbors_->pairs(), domain_, dt);
+    if (drag) accumulate_ocean_stress(1.0 / nsub);
   }
   stats_.substeps += nsub;
   stats_.element_substeps += static_cast<double>(nsub) * static_cast<double>(n);
@@ -262,22 +379,25 @@ void Model::advance(double dt_couple) {
   if (dynamics_on_) sample_forcing();
   stages_.push_back(Stage::Thermodynamics);
   stages_.push_back(Stage::Dynamics);
-  if (dynamics_on_ && !elements_.empty()) run_dynamics(dt_couple);
+  if (dynamics_on_ && !elements_.empty()) {
+    run_dynamics(dt_couple);
+    check_state(time_ + dt_couple);
+  }
   stages_.push_back(Stage::Remap);
   stages_.push_back(Stage::Export);
+  remap_and_export();
   ++stats_.coupling_steps;
   time_ += dt_couple;
-  check_state();
 }
 
 double Model::kinetic_energy() const { return floes::kinetic_energy(elements_); }
 
-void Model::check_state() const {
+void Model::check_state(double t) const {
   for (std::size_t i = 0; i < elements_.size(); ++i) {
     const double v2 = elements_.vx[i] * elements_.vx[i] + elements_.vy[i] * elements_.vy[i];
     if (!std::isfinite(v2 + elements_.x[i] + elements_.y[i]) || v2 > max_speed_ * max_speed_) {
       std::ostringstream s;
-      s << "instability at t = " << time_ << " s: element id " << elements_.id[i] << " at (x, y) = ("
+      s << "instability by t = " << t << " s: element id " << elements_.id[i] << " at (x, y) = ("
         << elements_.x[i] << ", " << elements_.y[i] << ") m has speed " << std::sqrt(v2)
         << " m/s (limit dynamics.max_speed = " << max_speed_
         << " m/s); lower dynamics.cfl or check the forcing and the initial overlaps";

@@ -15,6 +15,7 @@
 #include "forcing/external_forces.hpp"
 #include "forcing/velocity_fields.hpp"
 #include "grid/grid.hpp"
+#include "remap/remap.hpp"
 #include "neighbors/neighbor_list.hpp"
 
 namespace floes {
@@ -62,13 +63,34 @@ class Model {
   /// Total kinetic energy of the mobile elements, J.
   double kinetic_energy() const;
 
+  /// An import field on the grid (PHYSICS §8 names, model/coupling_fields.hpp), for a host to
+  /// set before advance(). Used when forcing.source = coupled. Throws Error for unknown names.
+  std::vector<double>& import_field(const std::string& name);
+  const std::vector<double>& import_field(const std::string& name) const;
+  /// An export field on the grid, filled by the Export stage of the last advance().
+  const std::vector<double>& export_field(const std::string& name) const;
+  bool coupled_forcing() const { return coupled_; }
+
+  /// Element -> grid weights and the gridded ice state of the last Remap stage.
+  const RemapWeights& remap_weights() const { return weights_; }
+  const GridIceState& grid_ice() const { return grid_ice_; }
+  /// Per-element stresses of the last coupling step, N m-2 per unit ice area, time means over
+  /// its sub-steps: of the air on the ice and of the ocean on the ice.
+  const std::vector<double>& air_stress_x() const { return tau_air_x_; }
+  const std::vector<double>& air_stress_y() const { return tau_air_y_; }
+  const std::vector<double>& ocean_stress_x() const { return tau_ocean_x_; }
+  const std::vector<double>& ocean_stress_y() const { return tau_ocean_y_; }
+
  private:
   void initialize_elements(const Config& config);
   void sample_forcing();
   void run_dynamics(double dt_couple);
   void rebuild_neighbors();
   void compute_forces(double dt);
-  void check_state() const;
+  void check_state(double t) const;
+  void remap_and_export();
+  bool slope_imported() const;
+  void accumulate_ocean_stress(double weight);
 
   // Configuration resolved once (STYLE rule 2: kernels chosen at initialization).
   Grid grid_;
@@ -92,6 +114,15 @@ class Model {
   std::vector<double> uw_, vw_, coriolis_, fext_x_, fext_y_;
   std::vector<std::uint8_t> mobile_;
   std::vector<double> kick_fx_, kick_fy_;  // contact + external forces of the last pass
+
+  // Coupling: imports and exports on the grid; grid -> element sampling of imports.
+  bool coupled_ = false;
+  std::vector<std::vector<double>> imports_, exports_;
+  std::vector<char> imports_set_;
+  GridSampler sampler_;
+  RemapWeights weights_;
+  GridIceState grid_ice_;
+  std::vector<double> tau_air_x_, tau_air_y_, tau_ocean_x_, tau_ocean_y_;
 
   double time_ = 0.0;
   bool needs_rebuild_ = true;
