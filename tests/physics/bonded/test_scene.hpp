@@ -10,7 +10,7 @@
 #include "elements/element_store.hpp"
 #include "neighbors/pair_list.hpp"
 
-namespace floes::testing {
+namespace floes::scene {
 
 /// Every pair with centre distance below r_i + r_j + skin (nearest image where periodic).
 inline PairList brute_force_pairs(const ElementStore& e, const Domain& d, double skin) {
@@ -41,6 +41,7 @@ struct Stepper {
   double skin = 0.0;           // pair-list skin, m
   int rebuild_every = 0;       // 0: build the pair list once
   std::function<void(ElementStore&)> extra_forces;  // walls, loads (added after contacts)
+  std::function<void(ElementStore&)> after_drift;   // kinematic constraints (grips)
   PairList pairs;
   long steps = 0;
 
@@ -72,6 +73,7 @@ struct Stepper {
       e.y[k] += dt * e.vy[k];
       e.theta[k] += dt * e.omega[k];
     }
+    if (after_drift) after_drift(e);
     ++steps;
     if (rebuild_every > 0 && steps % rebuild_every == 0) rebuild();
     forces();
@@ -89,4 +91,4 @@ struct Stepper {
   }
 };
 
-}  // namespace floes::testing
+}  // namespace floes::scene
