@@ -15,6 +15,13 @@ elem=$out/floes_elements.nc
 skipped=""
 if /usr/bin/python3 -c "import xarray" 2>/dev/null; then
   /usr/bin/python3 "$src/scripts/check_output.py" "$hist" --elements "$elem" || exit 1
+  if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
+    /usr/bin/python3 "$src/scripts/plot_fields.py" "$hist" --var siconc --out "$out" || exit 1
+    [ -s "$out/floes_history_siconc.png" ] && [ -s "$out/floes_history_series.png" ] ||
+      { echo "plot_fields.py did not write its PNGs"; exit 1; }
+  else
+    skipped="$skipped python3-matplotlib"
+  fi
 else
   skipped="$skipped python3-xarray"
 fi
