@@ -65,14 +65,15 @@ void RemapWeights::build(const Grid& grid, const ElementStore& st, const RemapPa
   const std::size_t ne = st.size(), nc = grid.size();
   mapped_.assign(ne, 0);
   unmapped_ids_.clear();
-  std::vector<Eigen::Triplet<double, std::int64_t>> trip;
-  trip.reserve(ne * 9);
+  w_.resize(static_cast<std::int64_t>(nc), static_cast<std::int64_t>(ne));
+  w_.reserve(static_cast<std::int64_t>(ne * 9));
   struct Entry {
     std::int64_t c;
     double a;
   };
   std::vector<Entry> local;
   for (std::size_t e = 0; e < ne; ++e) {
+    w_.startVec(static_cast<std::int64_t>(e));  // column e (cells come in increasing order)
     if (st.is_fixed(e) && !params.include_fixed) continue;
     const double x = st.x[e], y = st.y[e], r = st.radius[e];
     local.clear();
@@ -103,11 +104,9 @@ void RemapWeights::build(const Grid& grid, const ElementStore& st, const RemapPa
       continue;
     }
     mapped_[e] = 1;
-    for (const Entry& en : local)
-      trip.emplace_back(en.c, static_cast<std::int64_t>(e), en.a / total);
+    for (const Entry& en : local) w_.insertBack(en.c, static_cast<std::int64_t>(e)) = en.a / total;
   }
-  w_.resize(static_cast<std::int64_t>(nc), static_cast<std::int64_t>(ne));
-  w_.setFromTriplets(trip.begin(), trip.end());
+  w_.finalize();
 }
 
 std::vector<double> RemapWeights::to_grid(const std::vector<double>& q) const {

@@ -41,13 +41,14 @@ struct RemapParams {
 
 class RemapWeights {
  public:
-  using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor, std::int64_t>;
+  using Matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, std::int64_t>;
 
   /// Build W for the current element positions and radii (once per coupling step).
   /// Only the cells in each disc's bounding box are visited.
   void build(const Grid& grid, const ElementStore& store, const RemapParams& params = {});
 
-  /// (cells x elements); column e is zero for skipped (fixed or unmapped) elements.
+  /// (cells x elements), column-major (one column per element, rows = ocean cells in
+  /// increasing index); column e is empty for skipped (fixed or unmapped) elements.
   const Matrix& matrix() const { return w_; }
   std::size_t cell_count() const { return static_cast<std::size_t>(w_.rows()); }
   std::size_t element_count() const { return static_cast<std::size_t>(w_.cols()); }

@@ -129,9 +129,9 @@ TEST(RemapG1, ConservationAndBounds) {
   ASSERT_TRUE(w.unmapped_ids().empty());
   // Each mapped element's weights sum to 1 and sit on ocean cells only.
   std::vector<double> colsum(st.size(), 0.0);
-  for (int c = 0; c < w.matrix().outerSize(); ++c)
-    for (RemapWeights::Matrix::InnerIterator it(w.matrix(), c); it; ++it) {
-      EXPECT_TRUE(g.is_ocean(static_cast<std::size_t>(c)));
+  for (int k = 0; k < w.matrix().outerSize(); ++k)
+    for (RemapWeights::Matrix::InnerIterator it(w.matrix(), k); it; ++it) {
+      EXPECT_TRUE(g.is_ocean(static_cast<std::size_t>(it.row())));
       EXPECT_GT(it.value(), 0.0);
       colsum[it.col()] += it.value();
     }
