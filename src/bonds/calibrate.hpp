@@ -24,9 +24,9 @@ struct ElasticResponse {
 };
 
 struct ElasticTestSpec {
-  double strain = 1e-6;         // eps, 1 (small: the response is linear)
+  double strain = 1e-5;         // eps, 1 (small: the response is linear)
   std::size_t max_steps = 200000;
-  double tolerance = 1e-9;      // stop when max |F| < tolerance * largest bond force
+  double tolerance = 1e-7;      // stop when max |F| < tolerance * largest bond force
 };
 
 /// `elements` and `bonds` describe the packing in the doubly periodic `domain`; they are
