@@ -18,6 +18,7 @@ void Model::declare_config(Schema& s) {
   Grid::declare_config(s);
   declare_velocity_field_config(s);
   declare_scene_config(s);
+  declare_wall_config(s);
   s.add_choice("forcing.source", "analytic", {"analytic", "coupled"},
                "where winds, currents and the atmosphere/ocean state come from: the analytic "
                "fields of forcing.wind/forcing.ocean, or import fields set by a coupler or the "
@@ -86,6 +87,7 @@ Model::Model(const Config& cfg) : grid_(Grid::from_config(cfg)) {
   for (const auto& f : import_field_info()) imports_.emplace_back(grid_.size(), f.default_value);
   imports_set_.assign(import_field_info().size(), 0);
   for (const auto& f : export_field_info()) exports_.emplace_back(grid_.size(), f.default_value);
+  walls_ = make_walls(cfg, domain_, wall_params_);
   wind_ = make_wind_field(cfg, domain_);
   current_ = make_current_field(cfg, domain_);
 
@@ -139,6 +141,8 @@ Model::Model(const Config& cfg) : grid_(Grid::from_config(cfg)) {
   }
   if (dynamics_on_ && elements_.size() > 0) {
     sample_forcing();
+    tau_ocean_x_.assign(elements_.size(), 0.0);
+    tau_ocean_y_.assign(elements_.size(), 0.0);
     rebuild_neighbors();
     compute_forces(0.0);  // forces at t = 0 for the first half kick (no spring increment)
   }
@@ -158,6 +162,13 @@ double Model::stable_substep() const {
     }
     // The smallest reduced mass of any pair is at least half the smallest element mass.
     if (k > 0 && std::isfinite(mmin)) dt = std::min(dt, cfl_ * std::sqrt(0.5 * mmin / k));
+  }
+  if (!walls_.empty() && wall_params_.kn > 0) {
+    double mmin = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < elements_.size(); ++i) {
+      if (!elements_.is_fixed(i)) mmin = std::min(mmin, elements_.mass[i]);
+    }
+    if (std::isfinite(mmin)) dt = std::min(dt, cfl_ * std::sqrt(mmin / wall_params_.kn));
   }
   return dt;
 }
@@ -324,6 +335,7 @@ void Model::rebuild_neighbors() {
 void Model::compute_forces(double dt) {
   elements_.clear_forces();
   if (contact_) contact_->add_forces(elements_, neighbors_->pairs(), domain_, dt);
+  if (!walls_.empty()) add_wall_forces(walls_, wall_params_, elements_);
 }
 
 void Model::run_dynamics(double dt_couple) {
@@ -359,6 +371,7 @@ void Model::run_dynamics(double dt_couple) {
   for (int s = 0; s < nsub; ++s) {
     half_kick(kick_kind_, ocean_, kick_arrays(), 0.5 * dt);
     const double moved = drift(elements_, domain_, dt);
+    if (!walls_.empty()) move_walls(walls_, dt);
     if (neighbors_ && (needs_rebuild_ || neighbors_->needs_rebuild(elements_, domain_, moved))) {
       rebuild_neighbors();
     }

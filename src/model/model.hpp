@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "contact/contact_model.hpp"
+#include "contact/walls.hpp"
 #include "core/config.hpp"
 #include "core/domain.hpp"
 #include "elements/element_store.hpp"
@@ -70,6 +71,8 @@ class Model {
   /// An export field on the grid, filled by the Export stage of the last advance().
   const std::vector<double>& export_field(const std::string& name) const;
   bool coupled_forcing() const { return coupled_; }
+  /// The lab-scene walls with their current positions and last reactions.
+  const std::vector<Wall>& walls() const { return walls_; }
 
   /// Element -> grid weights and the gridded ice state of the last Remap stage.
   const RemapWeights& remap_weights() const { return weights_; }
@@ -99,6 +102,8 @@ class Model {
   std::unique_ptr<NeighborList> neighbors_;  // null when there is no contact model
   std::unique_ptr<ContactModel> contact_;    // null for contact.model = none
   std::unique_ptr<VelocityField> wind_, current_;
+  std::vector<Wall> walls_;                  // lab-scene walls (empty: none)
+  WallParams wall_params_;
   AirDragParams air_;
   OceanDragParams ocean_;
   KickKind kick_kind_ = KickKind::Explicit;

@@ -132,3 +132,28 @@ TEST(Model, InstabilityIsCaughtWithElementAndPlace) {
     EXPECT_NE(msg.find("(x, y)"), std::string::npos) << msg;
   }
 }
+
+TEST(Model, UndampedWallReflectsAnElement) {
+  // An element hits the fixed left wall head-on; with zero damping and friction it leaves
+  // with the speed it came in (restitution 1) and the wall felt the push.
+  const std::string f = temp_file("wall.txt", "x y r thickness vx vy\n20e3 100e3 5e3 1.0 -0.5 0.1\n");
+  Model m(make_config(scene(f,
+                            "contact: {model: none}\n"
+                            "walls: {left: {enabled: true}, kn: 1e8, damping_ratio: 0, mu: 0}\n"
+                            "dynamics: {ocean_drag: false, coriolis: none, cfl: 0.01}\n")));
+  for (int h = 0; h < 24; ++h) m.advance(3600.0);
+  EXPECT_NEAR(m.elements().vx[0], 0.5, 1e-5);
+  EXPECT_NEAR(m.elements().vy[0], 0.1, 1e-12);  // frictionless: tangential velocity kept
+  EXPECT_GT(m.elements().x[0], 20e3);
+}
+
+TEST(Model, WallOnAPeriodicSideIsAConfigError) {
+  const std::string f = temp_file("wallp.txt", "x y r thickness\n20e3 100e3 5e3 1.0\n");
+  try {
+    Model m(make_config(scene(f, "contact: {model: none}\ndomain: {periodic_x: true}\n"
+                                 "walls: {left: {enabled: true}}\n")));
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("walls.left.enabled"), std::string::npos) << e.what();
+  }
+}
