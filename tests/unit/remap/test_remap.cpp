@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "core/constants.hpp"
@@ -118,7 +119,7 @@ TEST(Overlap, MatchesDenseSampling) {
     worst = std::max(worst, err);
     EXPECT_LT(err, 1e-3) << "case " << k;
   }
-  RecordProperty("worst_relative_error", std::to_string(worst));
+  std::printf("G1 overlap: worst |exact - sampled| / (pi r^2) over 60 cases = %.2e\n", worst);
 }
 
 TEST(RemapG1, ConservationAndBounds) {
@@ -159,11 +160,15 @@ TEST(RemapG1, ConservationAndBounds) {
     mx += st.mass[e] * st.vx[e];
     my += st.mass[e] * st.vy[e];
   }
+  const double pscale = sum(st.mass) * 0.5;
+  std::printf("G1 conservation (800 elements): area %.1e, volume %.1e, momentum x %.1e\n",
+              std::abs(sum(s.ice_area) / sum(st.ice_area) - 1.0),
+              std::abs(sum(s.ice_volume) / sum(st.ice_volume) - 1.0),
+              std::abs(sum(s.momentum_x) - mx) / pscale);
   EXPECT_NEAR(sum(s.ice_area) / sum(st.ice_area), 1.0, 1e-12);
   EXPECT_NEAR(sum(s.ice_volume) / sum(st.ice_volume), 1.0, 1e-12);
   EXPECT_NEAR(sum(s.snow_volume) / sum(st.snow_volume), 1.0, 1e-12);
   EXPECT_NEAR(sum(s.mass) / sum(st.mass), 1.0, 1e-12);
-  const double pscale = sum(st.mass) * 0.5;
   EXPECT_NEAR(sum(s.momentum_x), mx, 1e-12 * pscale);
   EXPECT_NEAR(sum(s.momentum_y), my, 1e-12 * pscale);
   // Random overlapping discs pile up: the cap at 100 % clips, and says how much.
