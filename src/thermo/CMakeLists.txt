@@ -1,3 +1,3 @@
 floes_add_module(thermo
-  SOURCES column.cpp thermodynamics.cpp open_water.cpp semtner_fletcher.cpp
+  SOURCES column.cpp thermodynamics.cpp open_water.cpp semtner_fletcher.cpp budget.cpp
   DEPS floes_core)

@@ -113,6 +113,26 @@ double lateral_melt_fraction(const LateralMeltParams& p, double sst, double t_fr
   return f;
 }
 
+void lateral_melt_fractions(const LateralMeltParams& p, const SlabOceanParams& slab,
+                            std::span<const double> sst, std::span<const double> salinity,
+                            std::span<const double> cell_area,
+                            std::span<const double> ice_snow_mass, double dt,
+                            std::span<double> fraction) {
+  const std::size_t n = sst.size();
+  if (salinity.size() != n || cell_area.size() != n || ice_snow_mass.size() != n ||
+      fraction.size() != n) {
+    throw InputError(
+        "lateral melt: arrays sst, salinity, cell_area, ice_snow_mass and fraction must have "
+        "one value per cell");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t_f = freezing_temperature(salinity[i]);
+    const double heat =
+        slab.rho_water * slab.cp_water * slab.mixed_layer_depth * cell_area[i] * (sst[i] - t_f);
+    fraction[i] = lateral_melt_fraction(p, sst[i], t_f, dt, ice_snow_mass[i], heat);
+  }
+}
+
 LateralMeltBooking lateral_melt_element(const LateralMeltParams& p, double fraction,
                                         ColumnState& s) {
   LateralMeltBooking b;

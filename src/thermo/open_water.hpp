@@ -130,6 +130,14 @@ struct LateralMeltParams {
 double lateral_melt_fraction(const LateralMeltParams& p, double sst, double t_freeze, double dt,
                              double ice_snow_mass_in_cell, double heat_available);
 
+/// lateral_melt_fraction for every cell: heat_available = rho_w c_w h_ml A_cell (SST - T_f)
+/// of the slab mixed layer, T_f from the cell salinity. All arrays have one value per cell.
+void lateral_melt_fractions(const LateralMeltParams& p, const SlabOceanParams& slab,
+                            std::span<const double> sst, std::span<const double> salinity,
+                            std::span<const double> cell_area,
+                            std::span<const double> ice_snow_mass, double dt,
+                            std::span<double> fraction);
+
 /// What lateral melt of a fraction f of one element moves (area, volume and snow scale by
 /// 1 - f, thickness unchanged).
 struct LateralMeltBooking {

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <vector>
 
+#include "thermo/budget.hpp"
 #include "thermo/semtner_fletcher.hpp"
 #include "thermo/thermodynamics.hpp"
 
@@ -112,21 +113,23 @@ TEST(ThermoBudgetScene, MassAndEnergyCloseEveryStepWithCreationAndRemoval) {
     for (std::size_t i = 0; i < n; ++i)
       ice_mass_cell[e.cell[i]] += p.rho_ice * e.v[i] + p.rho_snow * e.vs[i];
     std::vector<double> cell_frac(nc), frac(n);
-    for (std::size_t c = 0; c < nc; ++c)
-      cell_frac[c] = lateral_melt_fraction(lat, sst[c], t_f, dt, ice_mass_cell[c],
-                                           std::max(cap * (sst[c] - t_f), 0.0));
+    lateral_melt_fractions(lat, slab, sst, salinity, cell_area, ice_mass_cell, dt, cell_frac);
     for (std::size_t i = 0; i < n; ++i) frac[i] = cell_frac[e.cell[i]];
     std::vector<LateralMeltBooking> lper;
     std::vector<char> remove2;
     const LateralMeltBooking lm = thermo->apply_lateral_melt(cols, frac, &lper, remove2);
     for (std::size_t i = 0; i < n; ++i) ice_heat[e.cell[i]] += lper[i].heat_to_ocean;
     // Removal of flagged elements: their ice and snow go to the ocean.
+    MassBudget mb;
+    mb.add_columns(tot.sum);
+    mb.add_lateral(lm);
     double removed_mass = 0;
     for (std::size_t i = 0; i < n; ++i) {
       remove[i] = remove[i] || remove2[i];
       if (!remove[i]) continue;
       const RemovalBooking r = book_removal(p, e.v[i], e.vs[i]);
       ice_heat[e.cell[i]] += r.heat_to_ocean;
+      mb.add_removal(r);
       removed_mass += r.ice_mass + r.snow_mass;
       ++removed;
     }
@@ -161,12 +164,19 @@ TEST(ThermoBudgetScene, MassAndEnergyCloseEveryStepWithCreationAndRemoval) {
     const double dm_terms = col - (lm.ice_mass + lm.snow_mass) - removed_mass + st.frazil_mass;
     const double m1 = ice_mass();
     worst_mass = std::max(worst_mass, std::abs((m1 - m0) - dm_terms) / m0);
+    // The same closure through the SIMIP-named budget and its loud check.
+    mb.add_frazil(st);
+    ASSERT_NEAR(mb.net_ice() + mb.net_snow(), dm_terms, 1e-12 * (m0 + mb.magnitude()));
+    check_mass_closure(mb, m0, m1, 1e-12, "T3 scene");
     const double de_terms = b.heat_atm + b.sw_penetrating - lf * (b.snowfall + b.condensation_snow) +
                             lf * (b.sublimation_ice + b.sublimation_snow) -
                             (ls - lf) * b.vapour_from_ocean + heat_open_atm + st.heat_deep +
                             st.heat_relaxation;
     const double e1 = energy();
-    worst_energy = std::max(worst_energy, std::abs((e1 - e0) - de_terms) / std::abs(e0));
+    // scale: the magnitudes of the two stores (E itself can nearly cancel in summer)
+    double escale = lf * m0;
+    for (double x : sst) escale += std::abs(cap * (x - t_f));
+    worst_energy = std::max(worst_energy, std::abs((e1 - e0) - de_terms) / escale);
     frazil_total += st.frazil_mass;
     lateral_total += lm.ice_mass;
     removed_total += removed_mass;

@@ -6,6 +6,7 @@
 
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "thermo/budget.hpp"
 #include "thermo/thermodynamics.hpp"
 
 using namespace floes;
@@ -103,4 +104,25 @@ TEST(ThermoSlot, ConfigKeysAndChecks) {
       "<t>");
   EXPECT_EQ(zero_layer_params(d).ocean_mode, OceanHeatFluxMode::Prescribed);
   EXPECT_DOUBLE_EQ(slab_ocean_params(d).relaxation_time, 30 * 86400.0);
+}
+
+TEST(ThermoBudget, UnbookedChangeFailsLoudly) {
+  MassBudget b;
+  ColumnBudget c;
+  c.basal_growth = 10.0;
+  c.snowfall = 2.0;
+  c.top_melt_snow = 1.0;
+  b.add_columns(c);
+  RemovalBooking r;
+  r.ice_mass = 3.0;
+  b.add_removal(r);
+  EXPECT_DOUBLE_EQ(b.net_ice(), 7.0);
+  EXPECT_DOUBLE_EQ(b.net_snow(), 1.0);
+  EXPECT_LE(check_mass_closure(b, 100.0, 108.0, 1e-12, "test"), 1e-15);
+  try {
+    check_mass_closure(b, 100.0, 108.5, 1e-12, "test");
+    FAIL() << "expected an InstabilityError";
+  } catch (const InstabilityError& e) {
+    EXPECT_NE(std::string(e.what()).find("sidmassgrowthbot = 10"), std::string::npos);
+  }
 }
