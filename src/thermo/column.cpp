@@ -294,6 +294,22 @@ ColumnBudget zero_layer_step(const ZeroLayerParams& p, const ColumnForcing& f, d
   return b;
 }
 
+CouplingFluxes coupling_fluxes(const ColumnBudget& b, double ice_area, double dt) {
+  CouplingFluxes c;
+  const double inv = 1.0 / (ice_area * dt);
+  c.faii_lat = b.heat_latent * inv;
+  c.faii_sen = b.heat_sensible * inv;
+  c.faii_lwup = -b.lw_up * inv;
+  c.faii_evap = -(b.sublimation_ice + b.sublimation_snow + b.vapour_from_ocean -
+                  b.condensation_snow - b.condensation_ice) * inv;
+  c.faii_swnet = (b.sw_absorbed + b.sw_penetrating) * inv;
+  c.fioi_melth = (b.heat_to_ocean - b.sw_penetrating) * inv;
+  c.fioi_swpen = b.sw_penetrating * inv;
+  c.fioi_meltw = b.freshwater_to_ocean * inv;
+  c.fioi_salt = b.salt_to_ocean * inv;
+  return c;
+}
+
 RemovalBooking book_removal(const ZeroLayerParams& p, double ice_volume, double snow_volume) {
   RemovalBooking r;
   r.ice_mass = p.rho_ice * ice_volume;

@@ -190,6 +190,22 @@ SurfaceSolve solve_surface_temperature(const ZeroLayerParams& p, const ColumnFor
 ColumnBudget zero_layer_step(const ZeroLayerParams& p, const ColumnForcing& f, double dt,
                              ColumnState& state);
 
+/// Fluxes of one element's step as rates per unit ice area for the coupling export
+/// (PHYSICS.md section 8, CICE NUOPC names; W m-2, kg m-2 s-1; signs as CICE exports them:
+/// atmosphere fluxes positive downward, ocean fluxes positive into the ocean).
+struct CouplingFluxes {
+  double faii_lat = 0;    // W m-2, latent heat flux
+  double faii_sen = 0;    // W m-2, sensible heat flux
+  double faii_lwup = 0;   // W m-2, emitted longwave (negative: upward)
+  double faii_evap = 0;   // kg m-2 s-1, evaporation/sublimation (negative: loss to the air)
+  double faii_swnet = 0;  // W m-2, net shortwave absorbed by the ice and passed through
+  double fioi_melth = 0;  // W m-2, heat to the ocean (without the penetrating shortwave)
+  double fioi_swpen = 0;  // W m-2, shortwave through the ice to the ocean
+  double fioi_meltw = 0;  // kg m-2 s-1, freshwater to the ocean
+  double fioi_salt = 0;   // kg m-2 s-1, salt to the ocean
+};
+CouplingFluxes coupling_fluxes(const ColumnBudget& b, double ice_area, double dt);
+
 /// What the ocean receives when an element is removed (its ice and snow melted into it).
 struct RemovalBooking {
   double ice_mass = 0;          // kg removed from the ice budget

@@ -238,3 +238,21 @@ TEST(ThermoColumn, NonFiniteForcingIsAClearError) {
   ColumnState bad{-1.0, 1.0, 0.0, kT0 - 10};
   EXPECT_THROW(zero_layer_step(p, winter_forcing(), 3600.0, bad), floes::InstabilityError);
 }
+
+TEST(ThermoColumn, CouplingFluxesAreRatesOfTheBudget) {
+  ZeroLayerParams p;
+  ColumnForcing f = winter_forcing();
+  f.sw_down = 100;
+  ColumnState s{4.0, 8.0, 0.4, kT0 - 20};
+  const double dt = 1800;
+  const ColumnBudget b = zero_layer_step(p, f, dt, s);
+  const CouplingFluxes c = coupling_fluxes(b, 4.0, dt);
+  EXPECT_NEAR(c.faii_sen, b.heat_sensible / (4.0 * dt), 1e-12);
+  EXPECT_NEAR(c.fioi_melth + c.fioi_swpen, b.heat_to_ocean / (4.0 * dt), 1e-12);
+  // net surface balance of a frozen surface: swnet - swpen + lw_down*eps + lwup + sen + lat = -F_c
+  EXPECT_NEAR(c.faii_swnet - c.fioi_swpen + p.emissivity * f.lw_down + c.faii_lwup + c.faii_sen +
+                  c.faii_lat,
+              -b.heat_conductive / (4.0 * dt), 1e-6);
+  EXPECT_NEAR(c.faii_evap, -(b.sublimation_snow + b.sublimation_ice - b.condensation_snow) /
+                               (4.0 * dt), 1e-18);
+}
