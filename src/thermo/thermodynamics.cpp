@@ -50,7 +50,7 @@ class NoThermodynamics final : public Thermodynamics {
                                         std::vector<LateralMeltBooking>* per_element,
                                         std::vector<char>& remove) const override {
     if (per_element) per_element->assign(e.size(), LateralMeltBooking{});
-    remove.assign(e.size(), 0);
+    if (remove.size() != e.size()) remove.assign(e.size(), 0);
     return {};
   }
   const ZeroLayerParams& params() const override { return params_; }
@@ -140,7 +140,7 @@ class ZeroLayerThermodynamics final : public Thermodynamics {
     const std::size_t n = e.size();
     check_forcing_size(fraction, "lateral melt fraction", n, true);
     if (per_element) per_element->assign(n, LateralMeltBooking{});
-    remove.assign(n, 0);
+    if (remove.size() != n) remove.assign(n, 0);  // keep flags already set (step_columns)
     LateralMeltBooking tot;
     for (std::size_t i = 0; i < n; ++i) {
       if (e.kind[i] == kFixedKind) continue;

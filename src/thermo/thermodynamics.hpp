@@ -81,7 +81,9 @@ class Thermodynamics {
 
   /// Lateral melt: element i loses the fraction fraction[i] of its area, ice and snow
   /// (lateral_melt_fraction() per cell, sampled at the element). Returns the bookings
-  /// summed; `per_element` (optional) receives each. Flags elements as step_columns does.
+  /// summed; `per_element` (optional) receives each. Flags elements as step_columns does,
+  /// but adds to `remove`: flags already set (by step_columns) are kept; `remove` is
+  /// resized (to zeros) only when its length is not the element count.
   virtual LateralMeltBooking apply_lateral_melt(ElementColumns& e,
                                                 std::span<const double> fraction,
                                                 std::vector<LateralMeltBooking>* per_element,

@@ -126,3 +126,19 @@ TEST(ThermoBudget, UnbookedChangeFailsLoudly) {
     EXPECT_NE(std::string(e.what()).find("sidmassgrowthbot = 10"), std::string::npos);
   }
 }
+
+TEST(ThermoSlot, LateralMeltKeepsEarlierRemovalFlags) {
+  ThermoOptions o;
+  o.a_min = 6e5;
+  auto t = make_thermodynamics("zero_layer", ZeroLayerParams{}, o);
+  Elements e = three_elements();
+  ElementColumns cols = e.columns();
+  std::vector<char> remove{0, 1, 0};  // element 1 flagged by the column step
+  const std::vector<double> frac{0.5, 0.0, 0.5};
+  std::vector<LateralMeltBooking> per;
+  const LateralMeltBooking b = t->apply_lateral_melt(cols, frac, &per, remove);
+  EXPECT_EQ(remove, (std::vector<char>{1, 1, 0}));  // 0: 5e5 m2 < a_min; 2 is fixed
+  EXPECT_DOUBLE_EQ(e.a[0], 5e5);
+  EXPECT_DOUBLE_EQ(e.a[2], 5e5);  // fixed element untouched (its initial area)
+  EXPECT_NEAR(b.ice_mass, 917.0 * 1e6, 1e-3);
+}
