@@ -19,6 +19,11 @@ namespace {
 constexpr double kPi = constants::kPi;
 // Lattice counts round up when a length is a whole number of spacings to within round-off.
 constexpr double kLatticeSlack = 1e-9;
+// Random packing: overlapping pairs are pushed apart to a gap of kPushMargin overlap
+// tolerances (at most kPushMarginMax radius_min), so that touching pairs do not re-overlap
+// at once; this speeds the relaxation several-fold.
+constexpr double kPushMargin = 5.0;
+constexpr double kPushMarginMax = 0.01;
 
 std::uint64_t splitmix64(std::uint64_t& state) {
   std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
@@ -475,22 +480,27 @@ Packing random_packing(const Domain& domain, const RandomPackingParams& p,
     out = std::move(sorted);
   }
 
-  const double tol = p.overlap_tolerance * a;      // m
-  const double margin = 0.25 * tol;                // push a little beyond contact, m
-  const double max_step = 0.5 * a;                 // largest move per sweep, m
+  const double tol = p.overlap_tolerance * a;  // m
+  const double margin = std::min(kPushMargin * tol, kPushMarginMax * a);  // m
+  const double max_step = 0.5 * a;             // largest push per pair, m
   std::vector<double> mx(n), my(n);
+  // One Gauss–Seidel sweep: overlapping pairs are pushed apart at once (later pairs see the
+  // moved centres), then each moved disc is checked against the box, land and ocean, and its
+  // move is halved or undone when it fails. Returns the largest overlap met, m.
   auto sweep = [&](bool move) {
-    std::fill(mx.begin(), mx.end(), 0.0);
-    std::fill(my.begin(), my.end(), 0.0);
     double worst = 0;
     cells.build(out.x, out.y);
+    if (move) {
+      std::fill(mx.begin(), mx.end(), 0.0);
+      std::fill(my.begin(), my.end(), 0.0);
+    }
     cells.for_each_pair(out.x, out.y, [&](std::size_t i, std::size_t j, double ddx, double ddy) {
       const double ri = out.r[i], rj = out.r[j];
       const double d2 = ddx * ddx + ddy * ddy;
-      const double s = ri + rj;
-      if (d2 >= s * s) return;
+      const double sum_r = ri + rj;
+      if (d2 >= sum_r * sum_r) return;
       const double dist = std::sqrt(d2);
-      const double ov = s - dist;
+      const double ov = sum_r - dist;
       worst = std::max(worst, ov);
       if (!move) return;
       double nx = 1, ny = 0;
@@ -498,8 +508,12 @@ Packing random_packing(const Domain& domain, const RandomPackingParams& p,
         nx = ddx / dist;
         ny = ddy / dist;
       }
-      const double push = ov + margin;
+      const double push = std::min(ov + margin, max_step);
       const double wi = rj * rj / (ri * ri + rj * rj), wj = 1.0 - wi;
+      out.x[i] -= push * wi * nx;
+      out.y[i] -= push * wi * ny;
+      out.x[j] += push * wj * nx;
+      out.y[j] += push * wj * ny;
       mx[i] -= push * wi * nx;
       my[i] -= push * wi * ny;
       mx[j] += push * wj * nx;
@@ -512,39 +526,45 @@ Packing random_packing(const Domain& domain, const RandomPackingParams& p,
       worst = std::max(worst, ov);
       if (!move) continue;
       const double len = std::hypot(qx, qy);
-      mx[k] += qx * (1 + margin / len);
-      my[k] += qy * (1 + margin / len);
+      const double f = std::min(1 + margin / len, max_step / len);
+      out.x[k] += qx * f;
+      out.y[k] += qy * f;
+      mx[k] += qx * f;
+      my[k] += qy * f;
     }
-    return worst;
-  };
-
-  int it = 0;
-  double worst = sweep(false);
-  while (worst > tol && it < p.max_iterations) {
-    sweep(true);
+    if (!move) return worst;
     for (std::size_t k = 0; k < n; ++k) {
+      if (mx[k] == 0 && my[k] == 0) continue;
+      const double ox = out.x[k] - mx[k], oy = out.y[k] - my[k];  // before the sweep
       double ddx = mx[k], ddy = my[k];
-      if (ddx == 0 && ddy == 0) continue;
-      const double len = std::hypot(ddx, ddy);
-      if (len > max_step) {
-        ddx *= max_step / len;
-        ddy *= max_step / len;
-      }
-      for (int attempt = 0; attempt < 2; ++attempt) {
-        double px = out.x[k] + ddx, py = out.y[k] + ddy;
+      bool placed = false;
+      for (int attempt = 0; attempt < 2 && !placed; ++attempt) {
+        double px = ox + ddx, py = oy + ddy;
         admit.clamp_box(px, py, out.r[k]);
         admit.wrap(px, py);
         if (admit.in_ocean(px, py, out.r[k])) {
           out.x[k] = px;
           out.y[k] = py;
-          break;
+          placed = true;
         }
         ddx *= 0.5;
         ddy *= 0.5;
       }
+      if (!placed) {
+        out.x[k] = ox;
+        out.y[k] = oy;
+      }
     }
+    return worst;
+  };
+
+  // Sweep until a sweep meets no overlap beyond tolerance; its own small pushes are then
+  // checked by a read-only sweep.
+  int it = 0;
+  double worst = sweep(false);
+  while (worst > tol && it < p.max_iterations) {
     ++it;
-    worst = sweep(false);
+    if (sweep(true) <= tol) worst = sweep(false);
   }
   st.iterations = it;
 

@@ -34,8 +34,7 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 
 }  // namespace
 
-TEST(Rng, SplitmixSeededXoshiroIsPortable) {
-  // The stream is fixed by the algorithm; these values guard against accidental changes.
+TEST(Rng, SplitmixSeededXoshiroIsUniform) {
   Rng a(42), b(42), c(43);
   const std::uint64_t first = a.next();
   EXPECT_EQ(first, b.next());
@@ -148,6 +147,24 @@ TEST(RandomPacking, ReproducibleBitForBitForASeed) {
   rp.seed = 123456790;
   const Packing c = random_packing(d, rp);
   EXPECT_FALSE(same_bits(a.x, c.x));
+}
+
+TEST(RandomPacking, GoldenValuesForSeed7) {
+  // Recorded at -O0 and -O3 (x86-64, GCC 12); a change here changes every random scene.
+  Rng g(42);
+  EXPECT_EQ(g.next(), 0x15780b2e0c2ec716ULL);
+  EXPECT_EQ(g.next(), 0x6104d9866d113a7eULL);
+  EXPECT_EQ(g.next(), 0xae17533239e499a1ULL);
+  Domain d{0, 20, 0, 20, true, true};
+  RandomPackingParams rp;
+  rp.radius_min = 0.5;
+  rp.radius_max = 1.0;
+  rp.seed = 7;
+  const Packing p = random_packing(d, rp);
+  ASSERT_EQ(p.size(), 153u);
+  EXPECT_EQ(p.x[0], 0.83738460097999834);
+  EXPECT_EQ(p.y[5], 1.4373005564845283);
+  EXPECT_EQ(p.r[152], 0.766524771295088);
 }
 
 TEST(RandomPacking, AvoidsLandAndExistingElements) {
