@@ -33,6 +33,16 @@ SIMIP = {
     "sistryubot": ("N m-2", "upward_y_stress_at_sea_ice_base"),
     "sidivvel": ("s-1", "divergence_of_sea_ice_velocity"),
     "sicompstren": ("N m-1", "compressive_strength_of_sea_ice"),
+    "sitemptop": ("K", "sea_ice_surface_temperature"),
+    "sidmassgrowthbot": ("kg m-2 s-1",
+                         "tendency_of_sea_ice_amount_due_to_congelation_ice_accumulation"),
+    "sidmassgrowthwat": ("kg m-2 s-1",
+                         "tendency_of_sea_ice_amount_due_to_frazil_ice_accumulation_in_leads"),
+    "sidmassmelttop": ("kg m-2 s-1", "tendency_of_sea_ice_amount_due_to_surface_melting"),
+    "sidmassmeltbot": ("kg m-2 s-1", "tendency_of_sea_ice_amount_due_to_basal_melting"),
+    "sidmasslat": ("kg m-2 s-1", "tendency_of_sea_ice_amount_due_to_lateral_melting"),
+    "sidmasssi": ("kg m-2 s-1",
+                  "tendency_of_sea_ice_amount_due_to_conversion_of_snow_to_sea_ice"),
 }
 SERIES = {
     "siarean": ("1e6 km2", "sea_ice_area"),

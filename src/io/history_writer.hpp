@@ -69,7 +69,13 @@ HistoryParams history_params_from_config(const Config& config);
 
 class HistoryWriter {
  public:
+  /// The grid must outlive the writer.
   HistoryWriter(const Grid& grid, HistoryParams params);
+  /// Same as declare_io_config / history_params_from_config.
+  static void declare_config(Schema& schema) { declare_io_config(schema); }
+  static HistoryParams params_from_config(const Config& config) {
+    return history_params_from_config(config);
+  }
   ~HistoryWriter();  // closes an unfinished file but leaves it under its temporary name
   HistoryWriter(const HistoryWriter&) = delete;
   HistoryWriter& operator=(const HistoryWriter&) = delete;

@@ -72,28 +72,54 @@ void RemapWeights::build(const Grid& grid, const ElementStore& st, const RemapPa
     double a;
   };
   std::vector<Entry> local;
+  const double lx = grid.xmax() - grid.xmin(), ly = grid.ymax() - grid.ymin();
+  const auto& xe = grid.x_edges();
+  const auto& ye = grid.y_edges();
+  // Ocean-cell overlaps of the disc (x, y, r), appended to `local` in increasing cell order.
+  const auto add_overlaps = [&](double x, double y, double r) {
+    if (!(x + r > grid.xmin() && x - r < grid.xmax() && y + r > grid.ymin() &&
+          y - r < grid.ymax()))
+      return;
+    const int i0 = std::max(grid.find_i(x - r), 0), i1 = std::min(grid.find_i(x + r), grid.nx() - 1);
+    const int j0 = std::max(grid.find_j(y - r), 0), j1 = std::min(grid.find_j(y + r), grid.ny() - 1);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        if (!grid.is_ocean(i, j)) continue;
+        const double a = disc_rect_overlap(x, y, r, xe[i], xe[i + 1], ye[j], ye[j + 1]);
+        if (a > 0.0) local.push_back({static_cast<std::int64_t>(grid.index(i, j)), a});
+      }
+  };
   for (std::size_t e = 0; e < ne; ++e) {
     w_.startVec(static_cast<std::int64_t>(e));  // column e (cells come in increasing order)
     if (st.is_fixed(e) && !params.include_fixed) continue;
     const double x = st.x[e], y = st.y[e], r = st.radius[e];
     local.clear();
     double total = 0.0;
-    if (x + r > grid.xmin() && x - r < grid.xmax() && y + r > grid.ymin() &&
-        y - r < grid.ymax()) {
-      const int i0 = std::max(grid.find_i(x - r), 0), i1 = std::min(grid.find_i(x + r), grid.nx() - 1);
-      const int j0 = std::max(grid.find_j(y - r), 0), j1 = std::min(grid.find_j(y + r), grid.ny() - 1);
-      const auto& xe = grid.x_edges();
-      const auto& ye = grid.y_edges();
-      for (int j = j0; j <= j1; ++j)
-        for (int i = i0; i <= i1; ++i) {
-          if (!grid.is_ocean(i, j)) continue;
-          const double a = disc_rect_overlap(x, y, r, xe[i], xe[i + 1], ye[j], ye[j + 1]);
-          if (a > 0.0) {
-            local.push_back({static_cast<std::int64_t>(grid.index(i, j)), a});
-            total += a;
-          }
-        }
+    // The disc and, in periodic directions, its images one period away when it crosses an edge.
+    double sx[3] = {0.0, 0.0, 0.0}, sy[3] = {0.0, 0.0, 0.0};
+    int nsx = 1, nsy = 1;
+    if (params.periodic_x) {
+      if (x - r < grid.xmin()) sx[nsx++] = lx;
+      if (x + r > grid.xmax()) sx[nsx++] = -lx;
     }
+    if (params.periodic_y) {
+      if (y - r < grid.ymin()) sy[nsy++] = ly;
+      if (y + r > grid.ymax()) sy[nsy++] = -ly;
+    }
+    for (int a = 0; a < nsx; ++a)
+      for (int b = 0; b < nsy; ++b) add_overlaps(x + sx[a], y + sy[b], r);
+    if (nsx * nsy > 1) {  // images may revisit cells: sort by cell and merge
+      std::sort(local.begin(), local.end(), [](const Entry& p, const Entry& q) { return p.c < q.c; });
+      std::size_t m = 0;
+      for (std::size_t k = 0; k < local.size(); ++k) {
+        if (m > 0 && local[m - 1].c == local[k].c)
+          local[m - 1].a += local[k].a;
+        else
+          local[m++] = local[k];
+      }
+      local.resize(m);
+    }
+    for (const Entry& en : local) total += en.a;
     if (!(total > 1e-12 * constants::kPi * r * r)) {
       if (params.unmapped == UnmappedPolicy::Error)
         throw Error("remap: " + where(st, e) +
@@ -193,9 +219,22 @@ GridIceState remap_ice_state(const Grid& grid, const ElementStore& st, const Rem
 // ---- grid -> element sampling -------------------------------------------------------------
 
 namespace {
-// Bracketing centres k0 <= k1 and the weight t of k1 for coordinate x on the centres c.
-void bracket(const std::vector<double>& c, double x, int& k0, int& k1, double& t) {
+// Bracketing centres k0, k1 and the weight t of k1 for coordinate x on the centres c. In a
+// periodic direction of period L beyond the outer centres, k0 = n-1 and k1 = 0 (wrapped).
+void bracket(const std::vector<double>& c, double x, bool periodic, double lo, double L, int& k0,
+             int& k1, double& t) {
   const int n = static_cast<int>(c.size());
+  if (periodic && n > 1) {
+    x = lo + (x - lo) - L * std::floor((x - lo) / L);  // into [lo, lo + L)
+    if (x < c.front() || x >= c.back()) {
+      const double left = c.back() - L;  // the last centre's image left of the first
+      const double xx = x < c.front() ? x : x - L;
+      k0 = n - 1;
+      k1 = 0;
+      t = (xx - left) / (c.front() - left);
+      return;
+    }
+  }
   if (x <= c.front()) {
     k0 = k1 = 0;
     t = 0.0;
@@ -213,7 +252,7 @@ void bracket(const std::vector<double>& c, double x, int& k0, int& k1, double& t
 }  // namespace
 
 void GridSampler::build(const Grid& grid, const std::vector<double>& x,
-                        const std::vector<double>& y) {
+                        const std::vector<double>& y, bool periodic_x, bool periodic_y) {
   std::vector<double> xc(grid.nx()), yc(grid.ny());
   for (int i = 0; i < grid.nx(); ++i) xc[i] = grid.xc(i);
   for (int j = 0; j < grid.ny(); ++j) yc[j] = grid.yc(j);
@@ -224,8 +263,8 @@ void GridSampler::build(const Grid& grid, const std::vector<double>& x,
   for (std::size_t p = 0; p < n; ++p) {
     int i0, i1, j0, j1;
     double tx, ty;
-    bracket(xc, x[p], i0, i1, tx);
-    bracket(yc, y[p], j0, j1, ty);
+    bracket(xc, x[p], periodic_x, grid.xmin(), grid.xmax() - grid.xmin(), i0, i1, tx);
+    bracket(yc, y[p], periodic_y, grid.ymin(), grid.ymax() - grid.ymin(), j0, j1, ty);
     const int is[4] = {i0, i1, i0, i1}, js[4] = {j0, j0, j1, j1};
     const double ws[4] = {(1 - tx) * (1 - ty), tx * (1 - ty), (1 - tx) * ty, tx * ty};
     double sum = 0.0;

@@ -37,6 +37,10 @@ enum class UnmappedPolicy { Error, Skip };
 struct RemapParams {
   UnmappedPolicy unmapped = UnmappedPolicy::Error;
   bool include_fixed = false;  // fixed (coast) elements are not ice on the grid: skipped
+  /// Periodic grid directions (Domain::periodic_x/y): a disc across the edge also covers the
+  /// cells of its periodic image on the other side.
+  bool periodic_x = false;
+  bool periodic_y = false;
 };
 
 class RemapWeights {
@@ -100,11 +104,16 @@ GridIceState remap_ice_state(const Grid& grid, const ElementStore& store,
 /// are renormalised. Beyond the outermost centres the stencil is clamped (constant
 /// extrapolation to the grid edge). When all four are land, the nearest ocean cell centre
 /// within two cells is used; when there is none, build() throws floes::Error naming the point.
+/// In a periodic direction the stencil wraps between the last and the first centre instead.
 class GridSampler {
  public:
-  void build(const Grid& grid, const std::vector<double>& x, const std::vector<double>& y);
+  void build(const Grid& grid, const std::vector<double>& x, const std::vector<double>& y,
+             bool periodic_x = false, bool periodic_y = false);
   /// Convenience: the centres of all elements of a store.
-  void build(const Grid& grid, const ElementStore& store) { build(grid, store.x, store.y); }
+  void build(const Grid& grid, const ElementStore& store, bool periodic_x = false,
+             bool periodic_y = false) {
+    build(grid, store.x, store.y, periodic_x, periodic_y);
+  }
   std::vector<double> sample(const std::vector<double>& grid_field) const;
   std::size_t point_count() const { return idx_.size() / 4; }
 

@@ -68,9 +68,17 @@ std::vector<double> velocity_divergence(const Grid& g, const std::vector<double>
   return div;
 }
 
+std::vector<double> per_cell_area(const Grid& grid, const RemapWeights& w,
+                                  const std::vector<double>& q) {
+  std::vector<double> g = w.to_grid(q);
+  for (std::size_t c = 0; c < g.size(); ++c)
+    g[c] = grid.is_ocean(c) ? g[c] / grid.cell_area(c) : kNaN;
+  return g;
+}
+
 GriddedFields compute_simip_fields(const Grid& grid, const ElementStore& st,
                                    const RemapWeights& w, double time, double dt,
-                                   const ElementStressInputs* stresses) {
+                                   const SimipElementInputs* inputs) {
   const GridIceState s = remap_ice_state(grid, st, w);
   const std::size_t nc = grid.size();
   GriddedFields out;
@@ -102,15 +110,23 @@ GriddedFields compute_simip_fields(const Grid& grid, const ElementStore& st,
   out.fields["siu"] = std::move(siu);
   out.fields["siv"] = std::move(siv);
   out.fields["sispeed"] = std::move(sispeed);
-  if (stresses) {
+  out.fields["sitemptop"] =
+      ice_weighted_mean(w, st, st.surface_temperature, s.ice_area, "surface_temperature");
+  if (inputs) {
     const auto add = [&](const char* name, const std::vector<double>& q) {
       if (!q.empty()) out.fields[name] = ice_weighted_mean(w, st, q, s.ice_area, name);
     };
-    add("sistrxdtop", stresses->tau_air_x);
-    add("sistrydtop", stresses->tau_air_y);
-    add("sistrxubot", stresses->tau_ocean_x);
-    add("sistryubot", stresses->tau_ocean_y);
-    add("sicompstren", stresses->compressive_strength);
+    add("sistrxdtop", inputs->tau_air_x);
+    add("sistrydtop", inputs->tau_air_y);
+    add("sistrxubot", inputs->tau_ocean_x);
+    add("sistryubot", inputs->tau_ocean_y);
+    add("sicompstren", inputs->compressive_strength);
+    for (const auto& [name, q] : inputs->mass_rates) {
+      if (q.size() != st.size())
+        throw Error("simip fields: mass rate '" + name + "' has " + std::to_string(q.size()) +
+                    " values for " + std::to_string(st.size()) + " elements");
+      out.fields[name] = per_cell_area(grid, w, q);
+    }
   }
   out.scalars["floes_element_area"] = s.element_ice_area;
   out.scalars["floes_clipped_area"] = s.clipped_area;

@@ -1,6 +1,8 @@
 #pragma once
 // Gridded SIMIP fields of one coupling step, from the elements and the remap weights
 // (PHYSICS §7, §9), ready for the history writer (io/history_writer.hpp).
+#include <map>
+#include <string>
 #include <vector>
 
 #include "elements/element_store.hpp"
@@ -10,12 +12,16 @@
 
 namespace floes {
 
-/// Optional per-element inputs for the stress and strength fields; an empty vector means
-/// "not available" and the matching SIMIP field is left out.
-struct ElementStressInputs {
+/// Optional per-element inputs; an empty vector means "not available" and the matching SIMIP
+/// field is left out.
+struct SimipElementInputs {
   std::vector<double> tau_air_x, tau_air_y;      // N m-2: stress of the atmosphere on the ice top
   std::vector<double> tau_ocean_x, tau_ocean_y;  // N m-2: stress of the ocean on the ice base
   std::vector<double> compressive_strength;      // N m-1
+  /// Mass budget terms, SIMIP name -> per-element rate in kg s-1 over the step (growth > 0,
+  /// melt < 0, as SIMIP): sidmassgrowthbot, sidmassgrowthwat, sidmassmelttop,
+  /// sidmassmeltbot, sidmasslat, sidmasssi. Gridded as sum_e w_ec q_e / area_c (kg m-2 s-1).
+  std::map<std::string, std::vector<double>> mass_rates;
 };
 
 /// Fields written (units as in the file; NaN on land, and NaN for over-ice fields where a
@@ -28,14 +34,20 @@ struct ElementStressInputs {
 ///   siu, siv  = (sum w m v) / (sum w m)                          m s-1 (over ice)
 ///   sispeed   = sqrt(siu^2 + siv^2)                              m s-1 (over ice)
 ///   sidivvel  = velocity_divergence(siu, siv)                    s-1 (over ice)
+///   sitemptop = sum_e w_ec A_e T_s,e / a_c                        K (over ice)
 ///   sistrxdtop, sistrydtop, sistrxubot, sistryubot, sicompstren: the ice-area-weighted cell
 ///             mean sum_e w_ec A_e q_e / a_c of the element inputs (over ice)
+///   sidmass*  = sum_e w_ec q_e / area_c                            kg m-2 s-1
 /// and the scalars floes_element_area (m2, ice area of the mapped elements) and
 /// floes_clipped_area (m2, the area removed by the cap at 100 %), so that
 /// sum_c siconc/100 area_c = floes_element_area - floes_clipped_area.
 GriddedFields compute_simip_fields(const Grid& grid, const ElementStore& store,
                                    const RemapWeights& weights, double time, double dt,
-                                   const ElementStressInputs* stresses = nullptr);
+                                   const SimipElementInputs* inputs = nullptr);
+
+/// sum_e w_ec q_e / area_c for an extensive element quantity q (per cell area; NaN on land).
+std::vector<double> per_cell_area(const Grid& grid, const RemapWeights& weights,
+                                  const std::vector<double>& element_values);
 
 /// Divergence du/dx + dv/dy (s-1) of a cell-centred velocity by centred differences:
 ///   du/dx ~ (u[i+1] - u[i-1]) / (xc[i+1] - xc[i-1])

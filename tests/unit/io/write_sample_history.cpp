@@ -78,12 +78,15 @@ int main(int argc, char** argv) {
       st.update_mass();
       RemapWeights w;
       w.build(grid, st);
-      ElementStressInputs s;
+      SimipElementInputs s;
       s.tau_air_x.assign(st.size(), 0.1);
       s.tau_air_y.assign(st.size(), -0.05);
       s.tau_ocean_x.assign(st.size(), -0.08);
       s.tau_ocean_y.assign(st.size(), 0.04);
       s.compressive_strength.assign(st.size(), 2.75e4);
+      s.mass_rates["sidmassgrowthbot"].assign(st.size(), 0.0);
+      for (std::size_t e = 0; e < st.size(); ++e)  // the volume growth above, as a mass rate
+        if (!st.is_fixed(e)) s.mass_rates["sidmassgrowthbot"][e] = 917.0 * st.ice_volume[e] * 1e-3 / 1.001 / dt;
       GriddedFields f = compute_simip_fields(grid, st, w, t, dt, &s);
       element_area = f.scalars["floes_element_area"];
       writer.add_step(f);

@@ -359,8 +359,9 @@ TEST(SimipFields, SingleElementAndDivergence) {
   st.add(e);
   RemapWeights w;
   w.build(g, st);
-  ElementStressInputs in;
+  SimipElementInputs in;
   in.tau_air_x = {0.2};
+  in.mass_rates["sidmassgrowthbot"] = {2.0};  // kg s-1
   GriddedFields f = compute_simip_fields(g, st, w, 3600.0, 3600.0, &in);
   const std::size_t c = g.index(2, 2);
   EXPECT_NEAR(f.fields["siconc"][c], 40.0, 1e-12);
@@ -371,6 +372,8 @@ TEST(SimipFields, SingleElementAndDivergence) {
   EXPECT_NEAR(f.fields["siu"][c], 0.3, 1e-12);
   EXPECT_NEAR(f.fields["sispeed"][c], std::hypot(0.3, 0.1), 1e-12);
   EXPECT_NEAR(f.fields["sistrxdtop"][c], 0.2, 1e-12);
+  EXPECT_NEAR(f.fields["sitemptop"][c], 271.35, 1e-9);
+  EXPECT_NEAR(f.fields["sidmassgrowthbot"][c], 2.0 / 100e6, 1e-20);
   EXPECT_TRUE(std::isnan(f.fields["sithick"][0]));
   EXPECT_EQ(f.fields["siconc"][0], 0.0);
   EXPECT_EQ(f.fields.count("sistryubot"), 0u);
@@ -385,4 +388,44 @@ TEST(SimipFields, SingleElementAndDivergence) {
   auto div = velocity_divergence(g, u, v);
   EXPECT_NEAR(div[g.index(2, 2)], 3e-6, 1e-15);
   EXPECT_NEAR(div[g.index(0, 4)], 3e-6, 1e-15);  // one-sided at the grid corner
+}
+
+TEST(RemapG1, PeriodicImages) {
+  // A disc across the left edge of a grid periodic in x covers cells on both sides; with all
+  // cells ocean its weights are the exact overlaps over pi r^2.
+  const Grid g = Grid::uniform(10, 6, 0, 0, 10e3, 10e3);
+  ElementStore st;
+  ElementInit e;
+  e.x = 3e3;
+  e.y = 25e3;
+  e.radius = 8e3;
+  e.ice_area = kPi * 64e6;
+  e.ice_volume = e.ice_area;
+  st.add(e);
+  RemapParams p;
+  p.periodic_x = true;
+  RemapWeights w;
+  w.build(g, st, p);
+  const double disc = kPi * 64e6;
+  // Image at x = 103 km overlaps the last column [90, 100] km.
+  const double right = disc_rect_overlap(103e3, 25e3, 8e3, 90e3, 100e3, 20e3, 30e3);
+  EXPECT_GT(right, 0.0);
+  EXPECT_NEAR(w.matrix().coeff(g.index(9, 2), 0), right / disc, 1e-14);
+  EXPECT_NEAR(w.matrix().coeff(g.index(0, 2), 0),
+              disc_rect_overlap(3e3, 25e3, 8e3, 0, 10e3, 20e3, 30e3) / disc, 1e-14);
+  double colsum = 0;
+  for (RemapWeights::Matrix::InnerIterator it(w.matrix(), 0); it; ++it) colsum += it.value();
+  EXPECT_NEAR(colsum, 1.0, 1e-14);
+  // Without periodicity the part beyond the edge is renormalised onto the inside cells.
+  w.build(g, st);
+  EXPECT_EQ(w.matrix().coeff(g.index(9, 2), 0), 0.0);
+  // Periodic sampling wraps between the last and the first centre.
+  std::vector<double> f(g.size());
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 10; ++i) f[g.index(i, j)] = (i == 0) ? 1.0 : (i == 9 ? 3.0 : 0.0);
+  GridSampler s;
+  s.build(g, std::vector<double>{0.0, 99e3}, std::vector<double>{25e3, 25e3}, true, false);
+  const auto v = s.sample(f);
+  EXPECT_NEAR(v[0], 2.0, 1e-12);          // halfway between x = -5 km (3) and 5 km (1)
+  EXPECT_NEAR(v[1], 0.6 * 3 + 0.4 * 1, 1e-12);  // 4 km right of the last centre at 95 km
 }
