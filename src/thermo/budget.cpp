@@ -10,9 +10,9 @@ namespace floes::thermo {
 double MassBudget::magnitude() const {
   return std::abs(growth_bottom) + std::abs(growth_water) + std::abs(snow_ice) +
          std::abs(melt_top) + std::abs(melt_bottom) + std::abs(melt_lateral) +
-         std::abs(sublimation) + std::abs(removed_ice) + std::abs(snowfall) +
-         std::abs(snow_melt) + std::abs(snow_sublimation) + std::abs(snow_condensation) +
-         std::abs(snow_lateral) + std::abs(removed_snow);
+         std::abs(sublimation) + std::abs(removed_ice) + std::abs(snowfall) + std::abs(snow_melt) +
+         std::abs(snow_sublimation) + std::abs(snow_condensation) + std::abs(snow_lateral) +
+         std::abs(removed_snow);
 }
 
 void MassBudget::add_columns(const ColumnBudget& b) {
@@ -45,9 +45,10 @@ std::string describe(const MassBudget& b) {
     << " kg, sidmassmeltbot = " << b.melt_bottom << " kg, sidmasslat = " << b.melt_lateral
     << " kg, sidmassevapsubl = " << b.sublimation << " kg, removed ice = " << b.removed_ice
     << " kg, sndmasssnf = " << b.snowfall << " kg, sndmassmelt = " << b.snow_melt
-    << " kg, sndmasssubl = " << b.snow_sublimation << " kg, snow deposition = "
-    << b.snow_condensation << " kg, snow lateral melt = " << b.snow_lateral
-    << " kg, removed snow = " << b.removed_snow << " kg";
+    << " kg, sndmasssubl = " << b.snow_sublimation
+    << " kg, snow deposition = " << b.snow_condensation
+    << " kg, snow lateral melt = " << b.snow_lateral << " kg, removed snow = " << b.removed_snow
+    << " kg";
   return s.str();
 }
 
@@ -60,8 +61,8 @@ double check_mass_closure(const MassBudget& b, double mass_before, double mass_a
     std::ostringstream s;
     s.precision(10);
     s << where << ": ice + snow mass budget does not close: change " << (mass_after - mass_before)
-      << " kg, named terms " << (b.net_ice() + b.net_snow()) << " kg, residual " << resid
-      << " kg (" << rel << " relative, limit " << rel_tol << "). Terms: " << describe(b)
+      << " kg, named terms " << (b.net_ice() + b.net_snow()) << " kg, residual " << resid << " kg ("
+      << rel << " relative, limit " << rel_tol << "). Terms: " << describe(b)
       << ". A process changed the ice or snow without booking it.";
     throw InstabilityError(s.str());
   }

@@ -17,28 +17,28 @@ struct ThermoTotals;
 
 /// Masses in kg over one step (all >= 0 except where noted).
 struct MassBudget {
-  double growth_bottom = 0;   // sidmassgrowthbot: basal congelation growth
-  double growth_water = 0;    // sidmassgrowthwat: frazil formed in open water
-  double snow_ice = 0;        // sidmasssi: snow turned into ice (ice +, snow -)
-  double melt_top = 0;        // sidmassmelttop: ice melted at the surface
-  double melt_bottom = 0;     // sidmassmeltbot: ice melted at the base
-  double melt_lateral = 0;    // sidmasslat: ice melted laterally
-  double sublimation = 0;     // sidmassevapsubl (ice part, > 0 = loss)
-  double removed_ice = 0;     // ice of removed elements (to the ocean)
-  double snowfall = 0;        // sndmasssnf
-  double snow_melt = 0;       // sndmassmelt: snow melted at the surface and at the base
-  double snow_sublimation = 0;  // sndmasssubl (> 0 = loss)
-  double snow_condensation = 0; // deposition onto the snow
-  double snow_lateral = 0;    // snow melted with the laterally melted ice
-  double removed_snow = 0;    // snow of removed elements
+  double growth_bottom = 0;      // sidmassgrowthbot: basal congelation growth
+  double growth_water = 0;       // sidmassgrowthwat: frazil formed in open water
+  double snow_ice = 0;           // sidmasssi: snow turned into ice (ice +, snow -)
+  double melt_top = 0;           // sidmassmelttop: ice melted at the surface
+  double melt_bottom = 0;        // sidmassmeltbot: ice melted at the base
+  double melt_lateral = 0;       // sidmasslat: ice melted laterally
+  double sublimation = 0;        // sidmassevapsubl (ice part, > 0 = loss)
+  double removed_ice = 0;        // ice of removed elements (to the ocean)
+  double snowfall = 0;           // sndmasssnf
+  double snow_melt = 0;          // sndmassmelt: snow melted at the surface and at the base
+  double snow_sublimation = 0;   // sndmasssubl (> 0 = loss)
+  double snow_condensation = 0;  // deposition onto the snow
+  double snow_lateral = 0;       // snow melted with the laterally melted ice
+  double removed_snow = 0;       // snow of removed elements
 
   double net_ice() const {
     return growth_bottom + growth_water + snow_ice - melt_top - melt_bottom - melt_lateral -
            sublimation - removed_ice;
   }
   double net_snow() const {
-    return snowfall + snow_condensation - snow_melt - snow_sublimation - snow_ice -
-           snow_lateral - removed_snow;
+    return snowfall + snow_condensation - snow_melt - snow_sublimation - snow_ice - snow_lateral -
+           removed_snow;
   }
   /// Sum of the magnitudes of all terms (scale for closure tolerances).
   double magnitude() const;

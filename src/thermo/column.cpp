@@ -16,9 +16,9 @@ constexpr double kQsat2 = 5897.8;      // K, CICE TTTice
   std::ostringstream m;
   m.precision(10);
   m << "thermodynamics (zero_layer): " << what << " (A = " << s.ice_area
-    << " m2, V = " << s.ice_volume << " m3, V_s = " << s.snow_volume
-    << " m3, T_s = " << s.t_surface << " K; forcing SW = " << f.sw_down << ", LW = " << f.lw_down
-    << " W m-2, T_air = " << f.t_air << " K, wind = " << f.wind_speed
+    << " m2, V = " << s.ice_volume << " m3, V_s = " << s.snow_volume << " m3, T_s = " << s.t_surface
+    << " K; forcing SW = " << f.sw_down << ", LW = " << f.lw_down << " W m-2, T_air = " << f.t_air
+    << " K, wind = " << f.wind_speed
     << " m s-1). Check the forcing fields for NaN or unphysical values.";
   throw InstabilityError(m.str());
 }
@@ -28,8 +28,8 @@ bool finite_forcing(const ColumnForcing& f) {
          std::isfinite(f.q_air) && std::isfinite(f.wind_speed) && std::isfinite(f.rho_air) &&
          std::isfinite(f.snowfall) && std::isfinite(f.rain) && std::isfinite(f.t_water) &&
          std::isfinite(f.s_water) && std::isfinite(f.ocean_stress) &&
-         std::isfinite(f.ocean_heat_flux) && std::isfinite(f.sensible) &&
-         std::isfinite(f.latent) && std::isfinite(f.t_surface);
+         std::isfinite(f.ocean_heat_flux) && std::isfinite(f.sensible) && std::isfinite(f.latent) &&
+         std::isfinite(f.t_surface);
 }
 
 /// Fraction of the surface covered by snow, f_s = h_s / (h_s + h_patch).
@@ -47,8 +47,8 @@ double melt_factor(const AlbedoParams& a, double t_surface, double t_melt) {
 /// with the CICE arctangent ramp f_h = min(atan(4 h / 1 m) / atan(4 h_ref / 1 m), 1).
 double ice_albedo(const AlbedoParams& a, double h_ice, double t_surface, double t_melt) {
   const double alpha_thick = a.ice_dry - a.ice_melt_drop * melt_factor(a, t_surface, t_melt);
-  const double fh = a.h_ref > 0 ? std::min(std::atan(4.0 * h_ice) / std::atan(4.0 * a.h_ref), 1.0)
-                                : 1.0;
+  const double fh =
+      a.h_ref > 0 ? std::min(std::atan(4.0 * h_ice) / std::atan(4.0 * a.h_ref), 1.0) : 1.0;
   return a.ocean + (alpha_thick - a.ocean) * fh;
 }
 
@@ -74,7 +74,7 @@ SurfaceSolve solve_surface_temperature(const ZeroLayerParams& p, const ColumnFor
                                        double sw_absorbed, double conductance, double t_base) {
   // Temperature-independent part of the surface balance.
   const double f_rad_in = sw_absorbed + p.emissivity * f.lw_down;
-  const double c_sens = f.rho_air * p.cp_air * p.bulk_ch * f.wind_speed;         // W m-2 K-1
+  const double c_sens = f.rho_air * p.cp_air * p.bulk_ch * f.wind_speed;             // W m-2 K-1
   const double c_lat = f.rho_air * p.latent_sublimation * p.bulk_ce * f.wind_speed;  // W m-2
   auto eval = [&](double t, double& g, double& dg, double& sens, double& lat) {
     double dsens = 0, dlat = 0;
@@ -168,12 +168,12 @@ ColumnBudget zero_layer_step(const ZeroLayerParams& p, const ColumnForcing& f, d
   b.albedo = fs * a_snow + (1.0 - fs) * a_ice;
   const double sw_net_snow = fs * (1.0 - a_snow) * f.sw_down;
   const double sw_net_ice = (1.0 - fs) * (1.0 - a_ice) * f.sw_down;
-  const double sw_pen = p.i0 * sw_net_ice;             // W m-2
+  const double sw_pen = p.i0 * sw_net_ice;                  // W m-2
   const double sw_abs = sw_net_snow + sw_net_ice - sw_pen;  // W m-2
 
   // 3. Surface temperature and conduction.
   const double resistance = std::max(h + (p.k_ice / p.k_snow) * hs, p.h_cond_min);  // m
-  const double conductance = p.k_ice / resistance;  // W m-2 K-1
+  const double conductance = p.k_ice / resistance;                                  // W m-2 K-1
   SurfaceSolve sol;
   if (f.prescribed_t_surface) {
     sol.t_surface = f.t_surface;
@@ -279,11 +279,11 @@ ColumnBudget zero_layer_step(const ZeroLayerParams& p, const ColumnForcing& f, d
     }
   }
 
-  b.freshwater_to_ocean += b.top_melt_snow + b.top_melt_ice + b.basal_melt_ice +
-                           b.basal_melt_snow - b.basal_growth;
-  b.salt_to_ocean = 1e-3 * p.ice_salinity *
-                    (b.top_melt_ice + b.basal_melt_ice + b.sublimation_ice - b.basal_growth -
-                     b.snow_to_ice);
+  b.freshwater_to_ocean +=
+      b.top_melt_snow + b.top_melt_ice + b.basal_melt_ice + b.basal_melt_snow - b.basal_growth;
+  b.salt_to_ocean =
+      1e-3 * p.ice_salinity *
+      (b.top_melt_ice + b.basal_melt_ice + b.sublimation_ice - b.basal_growth - b.snow_to_ice);
 
   s.ice_volume = std::max(m_ice, 0.0) / p.rho_ice;
   s.snow_volume = std::max(m_snow, 0.0) / p.rho_snow;
@@ -301,7 +301,8 @@ CouplingFluxes coupling_fluxes(const ColumnBudget& b, double ice_area, double dt
   c.faii_sen = b.heat_sensible * inv;
   c.faii_lwup = -b.lw_up * inv;
   c.faii_evap = -(b.sublimation_ice + b.sublimation_snow + b.vapour_from_ocean -
-                  b.condensation_snow - b.condensation_ice) * inv;
+                  b.condensation_snow - b.condensation_ice) *
+                inv;
   c.faii_swnet = (b.sw_absorbed + b.sw_penetrating) * inv;
   c.fioi_melth = (b.heat_to_ocean - b.sw_penetrating) * inv;
   c.fioi_swpen = b.sw_penetrating * inv;

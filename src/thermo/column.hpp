@@ -31,37 +31,37 @@ enum class OceanHeatFluxMode : std::uint8_t {
 /// ocean albedo below h_ref (arctangent ramp) and a snow cover fraction
 /// f_s = h_s / (h_s + h_snow_patch).
 struct AlbedoParams {
-  double ice_dry = 0.64;        // 1, bare cold ice
-  double snow_dry = 0.80;       // 1, cold snow
-  double ice_melt_drop = 0.0;   // 1, ice albedo reduction at T_melt (ice_dry - this)
-  double snow_melt_drop = 0.05; // 1, snow albedo reduction at T_melt
-  double melt_range = 1.0;      // K, dT_melt: width of the melt ramp below T_melt
-  double ocean = 0.06;          // 1, open water (thin-ice limit)
-  double h_ref = 0.5;           // m, thickness above which ice albedo is not reduced
-  double h_snow_patch = 0.02;   // m, snow depth at which half the surface is snow covered
+  double ice_dry = 0.64;         // 1, bare cold ice
+  double snow_dry = 0.80;        // 1, cold snow
+  double ice_melt_drop = 0.0;    // 1, ice albedo reduction at T_melt (ice_dry - this)
+  double snow_melt_drop = 0.05;  // 1, snow albedo reduction at T_melt
+  double melt_range = 1.0;       // K, dT_melt: width of the melt ramp below T_melt
+  double ocean = 0.06;           // 1, open water (thin-ice limit)
+  double h_ref = 0.5;            // m, thickness above which ice albedo is not reduced
+  double h_snow_patch = 0.02;    // m, snow depth at which half the surface is snow covered
 };
 
 /// Named parameters of the zero-layer kernel (defaults: PHYSICS.md section 6 constants).
 struct ZeroLayerParams {
-  double rho_ice = constants::kRhoIce;                   // kg m-3
-  double rho_snow = constants::kRhoSnow;                 // kg m-3
-  double rho_water = constants::kRhoWater;               // kg m-3
-  double latent_fusion = constants::kLatentFusion;       // L_f, J kg-1
+  double rho_ice = constants::kRhoIce;                        // kg m-3
+  double rho_snow = constants::kRhoSnow;                      // kg m-3
+  double rho_water = constants::kRhoWater;                    // kg m-3
+  double latent_fusion = constants::kLatentFusion;            // L_f, J kg-1
   double latent_sublimation = constants::kLatentSublimation;  // L_sub, J kg-1
-  double k_ice = constants::kCondIce;                    // W m-1 K-1
-  double k_snow = constants::kCondSnow;                  // W m-1 K-1
-  double emissivity = constants::kEmissivity;            // 1
-  double sigma = constants::kStefanBoltzmann;            // W m-2 K-4
-  double cp_air = constants::kCpAir;                     // J kg-1 K-1
-  double cp_water = constants::kCpWater;                 // J kg-1 K-1
-  double bulk_ch = 1.3e-3;     // 1, sensible-heat transfer coefficient over ice
-  double bulk_ce = 1.3e-3;     // 1, latent-heat (moisture) transfer coefficient over ice
+  double k_ice = constants::kCondIce;                         // W m-1 K-1
+  double k_snow = constants::kCondSnow;                       // W m-1 K-1
+  double emissivity = constants::kEmissivity;                 // 1
+  double sigma = constants::kStefanBoltzmann;                 // W m-2 K-4
+  double cp_air = constants::kCpAir;                          // J kg-1 K-1
+  double cp_water = constants::kCpWater;                      // J kg-1 K-1
+  double bulk_ch = 1.3e-3;         // 1, sensible-heat transfer coefficient over ice
+  double bulk_ce = 1.3e-3;         // 1, latent-heat (moisture) transfer coefficient over ice
   double t_melt = constants::kT0;  // K, melting point of the (fresh) ice/snow surface
-  double ocean_ch = 0.006;     // 1, ice-ocean heat transfer coefficient c_h (McPhee 1992)
-  double u_star_min = 5.0e-4;  // m s-1, minimum friction velocity
-  double ice_salinity = 4.0;   // psu (g kg-1), constant bulk ice salinity
-  double i0 = 0.17;            // 1, fraction of net shortwave that penetrates snow-free ice
-  double h_cond_min = 1.0e-3;  // m, floor of h + (k_i/k_s) h_s in the conduction term
+  double ocean_ch = 0.006;         // 1, ice-ocean heat transfer coefficient c_h (McPhee 1992)
+  double u_star_min = 5.0e-4;      // m s-1, minimum friction velocity
+  double ice_salinity = 4.0;       // psu (g kg-1), constant bulk ice salinity
+  double i0 = 0.17;                // 1, fraction of net shortwave that penetrates snow-free ice
+  double h_cond_min = 1.0e-3;      // m, floor of h + (k_i/k_s) h_s in the conduction term
   AlbedoParams albedo;
   OceanHeatFluxMode ocean_mode = OceanHeatFluxMode::Bulk;
   bool snow_ice = true;        // convert flooded snow to ice at negative freeboard
@@ -71,23 +71,23 @@ struct ZeroLayerParams {
 
 /// Forcing at one element for one step (all per unit ice area).
 struct ColumnForcing {
-  double sw_down = 0;      // W m-2, downward shortwave
-  double lw_down = 0;      // W m-2, downward longwave
-  double t_air = 253.15;   // K, air temperature at reference height
-  double q_air = 0;        // kg kg-1, specific humidity at reference height
-  double wind_speed = 0;   // m s-1, |U_a|
+  double sw_down = 0;                   // W m-2, downward shortwave
+  double lw_down = 0;                   // W m-2, downward longwave
+  double t_air = 253.15;                // K, air temperature at reference height
+  double q_air = 0;                     // kg kg-1, specific humidity at reference height
+  double wind_speed = 0;                // m s-1, |U_a|
   double rho_air = constants::kRhoAir;  // kg m-3
-  double snowfall = 0;     // kg m-2 s-1, snowfall (water equivalent mass flux)
-  double rain = 0;         // kg m-2 s-1, rain (passes to the ocean)
-  double t_water = 271.35; // K, ocean temperature under the ice
-  double s_water = 34.0;   // psu, ocean salinity (sets T_f = T0 - 0.054 S)
-  double ocean_stress = 0; // N m-2, |tau_w| ice-ocean stress magnitude
-  double ocean_heat_flux = 0;  // W m-2, used when ocean_mode == Prescribed (ocean -> ice)
+  double snowfall = 0;                  // kg m-2 s-1, snowfall (water equivalent mass flux)
+  double rain = 0;                      // kg m-2 s-1, rain (passes to the ocean)
+  double t_water = 271.35;              // K, ocean temperature under the ice
+  double s_water = 34.0;                // psu, ocean salinity (sets T_f = T0 - 0.054 S)
+  double ocean_stress = 0;              // N m-2, |tau_w| ice-ocean stress magnitude
+  double ocean_heat_flux = 0;           // W m-2, used when ocean_mode == Prescribed (ocean -> ice)
   // Prescribed turbulent fluxes (Semtner/Fletcher test): when set, sensible and latent are
   // these constants (W m-2, positive toward the surface) instead of the bulk formulae.
   bool prescribed_turbulent = false;
-  double sensible = 0;     // W m-2
-  double latent = 0;       // W m-2
+  double sensible = 0;  // W m-2
+  double latent = 0;    // W m-2
   // Prescribed surface temperature (Stefan test): no surface balance, no surface melt.
   bool prescribed_t_surface = false;
   double t_surface = 253.15;  // K
@@ -95,9 +95,9 @@ struct ColumnForcing {
 
 /// Extensive state of one element (same meaning as the ElementStore fields).
 struct ColumnState {
-  double ice_area = 0;     // A, m2 (unchanged by the vertical physics)
-  double ice_volume = 0;   // V, m3
-  double snow_volume = 0;  // V_s, m3
+  double ice_area = 0;        // A, m2 (unchanged by the vertical physics)
+  double ice_volume = 0;      // V, m3
+  double snow_volume = 0;     // V_s, m3
   double t_surface = 271.35;  // T_s, K
 };
 
@@ -113,18 +113,18 @@ struct ColumnState {
 ///               condensation) + L_f (sublimation) - (L_sub - L_f) vapour_from_ocean
 struct ColumnBudget {
   // masses, kg
-  double basal_growth = 0;     // ice frozen at the base
-  double top_melt_ice = 0;     // ice melted at the surface
-  double top_melt_snow = 0;    // snow melted at the surface
-  double basal_melt_ice = 0;   // ice melted at the base
-  double basal_melt_snow = 0;  // snow melted by basal heat once the ice is gone
-  double snow_to_ice = 0;      // snow converted to ice at negative freeboard (mass conserving)
-  double snowfall = 0;         // snow added by snowfall
-  double sublimation_ice = 0;  // ice lost to sublimation
-  double sublimation_snow = 0; // snow lost to sublimation
+  double basal_growth = 0;       // ice frozen at the base
+  double top_melt_ice = 0;       // ice melted at the surface
+  double top_melt_snow = 0;      // snow melted at the surface
+  double basal_melt_ice = 0;     // ice melted at the base
+  double basal_melt_snow = 0;    // snow melted by basal heat once the ice is gone
+  double snow_to_ice = 0;        // snow converted to ice at negative freeboard (mass conserving)
+  double snowfall = 0;           // snow added by snowfall
+  double sublimation_ice = 0;    // ice lost to sublimation
+  double sublimation_snow = 0;   // snow lost to sublimation
   double condensation_snow = 0;  // deposition onto snow (or onto the ice surface as snow)
   double condensation_ice = 0;   // unused by the zero-layer kernel (kept for the closure form)
-  double rain = 0;             // rain passed through to the ocean
+  double rain = 0;               // rain passed through to the ocean
   double vapour_from_ocean = 0;  // sublimation the vanished column could not supply (kg)
   // energies, J (sign: positive into the ice column unless named *_to_ocean)
   double heat_top_melt = 0;    // surface surplus F_sfc + F_c at T_melt, times A dt (>= 0)
@@ -138,12 +138,12 @@ struct ColumnBudget {
   double heat_latent = 0;      // F_lat A dt (positive toward the surface)
   double lw_up = 0;            // emitted longwave eps sigma T_s^4 A dt (positive upward)
   // exchanges with the ocean (positive into the ocean)
-  double heat_to_ocean = 0;       // J: -F_ocn A dt + unused melt energy + penetrating SW
-  double freshwater_to_ocean = 0; // kg: melt water (incl. its salt) + rain - basal growth
-  double salt_to_ocean = 0;       // kg of salt: S_ice/1000 (ice melted - ice frozen - snow-ice)
+  double heat_to_ocean = 0;        // J: -F_ocn A dt + unused melt energy + penetrating SW
+  double freshwater_to_ocean = 0;  // kg: melt water (incl. its salt) + rain - basal growth
+  double salt_to_ocean = 0;        // kg of salt: S_ice/1000 (ice melted - ice frozen - snow-ice)
   // diagnostics
-  double albedo = 0;           // 1, broadband surface albedo used
-  int newton_iterations = 0;   // iterations of the surface-temperature solve
+  double albedo = 0;          // 1, broadband surface albedo used
+  int newton_iterations = 0;  // iterations of the surface-temperature solve
 };
 
 /// Freezing temperature of sea water, K: T_f = T0 - 0.054 S (PHYSICS.md section 6).
@@ -165,13 +165,13 @@ double surface_albedo(const AlbedoParams& p, double h_ice, double h_snow, double
 
 /// Result of the surface-temperature solve.
 struct SurfaceSolve {
-  double t_surface = 0;  // K, in [., t_melt]
+  double t_surface = 0;     // K, in [., t_melt]
   double f_conductive = 0;  // W m-2, F_c at the solution (positive upward)
-  double f_atm = 0;      // W m-2, F_sfc at the solution (net atmospheric flux into surface)
-  double f_melt = 0;     // W m-2, surplus F_sfc + F_c at T_melt (>= 0; 0 when frozen)
-  double sensible = 0;   // W m-2
-  double latent = 0;     // W m-2
-  double residual = 0;   // W m-2, F_sfc(T_s) + F_c(T_s) left by Newton (frozen surface)
+  double f_atm = 0;         // W m-2, F_sfc at the solution (net atmospheric flux into surface)
+  double f_melt = 0;        // W m-2, surplus F_sfc + F_c at T_melt (>= 0; 0 when frozen)
+  double sensible = 0;      // W m-2
+  double latent = 0;        // W m-2
+  double residual = 0;      // W m-2, F_sfc(T_s) + F_c(T_s) left by Newton (frozen surface)
   int iterations = 0;
   bool converged = false;
 };
@@ -208,11 +208,11 @@ CouplingFluxes coupling_fluxes(const ColumnBudget& b, double ice_area, double dt
 
 /// What the ocean receives when an element is removed (its ice and snow melted into it).
 struct RemovalBooking {
-  double ice_mass = 0;          // kg removed from the ice budget
-  double snow_mass = 0;         // kg removed from the snow budget
+  double ice_mass = 0;             // kg removed from the ice budget
+  double snow_mass = 0;            // kg removed from the snow budget
   double freshwater_to_ocean = 0;  // kg (ice + snow mass)
-  double salt_to_ocean = 0;     // kg of salt held by the ice
-  double heat_to_ocean = 0;     // J, -L_f (ice + snow mass): the ocean supplies the melt heat
+  double salt_to_ocean = 0;        // kg of salt held by the ice
+  double heat_to_ocean = 0;        // J, -L_f (ice + snow mass): the ocean supplies the melt heat
 };
 RemovalBooking book_removal(const ZeroLayerParams& p, double ice_volume, double snow_volume);
 

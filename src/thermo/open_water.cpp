@@ -105,7 +105,7 @@ double lateral_melt_fraction(const LateralMeltParams& p, double sst, double t_fr
                              double ice_snow_mass_in_cell, double heat_available) {
   const double dT = sst - t_freeze;
   if (!(dT > 0) || !(ice_snow_mass_in_cell > 0) || !(heat_available > 0)) return 0.0;
-  const double w_lat = p.m1 * std::pow(dT, p.m2);                                 // m s-1
+  const double w_lat = p.m1 * std::pow(dT, p.m2);                                    // m s-1
   const double r_side = w_lat * constants::kPi / (p.alpha_shape * p.floe_diameter);  // s-1
   double f = std::min(r_side * dt, 1.0);
   const double need = f * p.latent_fusion * ice_snow_mass_in_cell;  // J

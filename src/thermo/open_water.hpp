@@ -18,33 +18,33 @@
 namespace floes::thermo {
 
 struct OpenWaterParams {
-  double albedo = 0.06;       // 1, open-ocean broadband albedo
-  double emissivity = 0.97;   // 1, sea-water longwave emissivity
-  double bulk_ch = 1.0e-3;    // 1, sensible-heat transfer coefficient over water
-  double bulk_ce = 1.2e-3;    // 1, moisture transfer coefficient over water
-  double cp_air = constants::kCpAir;                        // J kg-1 K-1
+  double albedo = 0.06;               // 1, open-ocean broadband albedo
+  double emissivity = 0.97;           // 1, sea-water longwave emissivity
+  double bulk_ch = 1.0e-3;            // 1, sensible-heat transfer coefficient over water
+  double bulk_ce = 1.2e-3;            // 1, moisture transfer coefficient over water
+  double cp_air = constants::kCpAir;  // J kg-1 K-1
   double latent_vaporisation = constants::kLatentVaporisation;  // J kg-1
-  double sigma = constants::kStefanBoltzmann;               // W m-2 K-4
+  double sigma = constants::kStefanBoltzmann;                   // W m-2 K-4
 };
 
 /// Atmospheric state over a cell's open water.
 struct OpenWaterForcing {
-  double sw_down = 0;     // W m-2
-  double lw_down = 0;     // W m-2
-  double t_air = 273.15;  // K
-  double q_air = 0;       // kg kg-1
-  double wind_speed = 0;  // m s-1
+  double sw_down = 0;                   // W m-2
+  double lw_down = 0;                   // W m-2
+  double t_air = 273.15;                // K
+  double q_air = 0;                     // kg kg-1
+  double wind_speed = 0;                // m s-1
   double rho_air = constants::kRhoAir;  // kg m-3
 };
 
 /// Net fluxes into the ocean surface per unit open-water area.
 struct OpenWaterFlux {
-  double sw_net = 0;      // W m-2, (1 - alpha_o) SW
-  double lw_net = 0;      // W m-2, eps (LW_down - sigma T^4)
-  double sensible = 0;    // W m-2
-  double latent = 0;      // W m-2
-  double net = 0;         // W m-2, sum of the four
-  double evaporation = 0; // kg m-2 s-1, > 0 = water leaves the ocean
+  double sw_net = 0;       // W m-2, (1 - alpha_o) SW
+  double lw_net = 0;       // W m-2, eps (LW_down - sigma T^4)
+  double sensible = 0;     // W m-2
+  double latent = 0;       // W m-2
+  double net = 0;          // W m-2, sum of the four
+  double evaporation = 0;  // kg m-2 s-1, > 0 = water leaves the ocean
 };
 
 /// Saturation specific humidity over sea water (Large & Yeager 2004):
@@ -55,14 +55,14 @@ double qsat_water(double t, double rho_air);
 OpenWaterFlux open_water_flux(const OpenWaterParams& p, const OpenWaterForcing& f, double sst);
 
 struct SlabOceanParams {
-  double mixed_layer_depth = 30.0;   // m, h_ml
+  double mixed_layer_depth = 30.0;          // m, h_ml
   double rho_water = constants::kRhoWater;  // kg m-3
   double cp_water = constants::kCpWater;    // J kg-1 K-1
-  double relaxation_time = 0.0;      // s, tau of relaxation to the SST climatology (0: off)
-  double deep_heat_flux = 0.0;       // W m-2 into the mixed layer from below (> 0 warms)
+  double relaxation_time = 0.0;             // s, tau of relaxation to the SST climatology (0: off)
+  double deep_heat_flux = 0.0;              // W m-2 into the mixed layer from below (> 0 warms)
   double rho_ice = constants::kRhoIce;      // kg m-3 (frazil volume)
   double latent_fusion = constants::kLatentFusion;  // J kg-1
-  double ice_salinity = 4.0;         // psu, salinity of new ice (salt flux)
+  double ice_salinity = 4.0;                        // psu, salinity of new ice (salt flux)
 };
 
 /// Per-cell arrays for one slab-ocean step (all the same length: the number of cells).
@@ -81,14 +81,14 @@ struct SlabOceanCells {
 
 /// Energy and new-ice totals of a slab step (J and kg, sums over cells).
 struct SlabOceanTotals {
-  double heat_open_water = 0;  // J through the open water surface
-  double heat_from_ice = 0;    // J from the ice (ice_heat)
-  double heat_deep = 0;        // J from below
-  double heat_relaxation = 0;  // J added by the relaxation
-  double heat_frazil = 0;      // J released by freezing (= L_f frazil_mass)
-  double frazil_mass = 0;      // kg of new ice formed (sidmassgrowthwat)
+  double heat_open_water = 0;      // J through the open water surface
+  double heat_from_ice = 0;        // J from the ice (ice_heat)
+  double heat_deep = 0;            // J from below
+  double heat_relaxation = 0;      // J added by the relaxation
+  double heat_frazil = 0;          // J released by freezing (= L_f frazil_mass)
+  double frazil_mass = 0;          // kg of new ice formed (sidmassgrowthwat)
   double freshwater_to_ocean = 0;  // kg, -frazil_mass
-  double salt_to_ocean = 0;    // kg, -S_ice/1000 frazil_mass
+  double salt_to_ocean = 0;        // kg, -S_ice/1000 frazil_mass
   double heat_content_change = 0;  // J, sum of rho c h A_cell dSST
 };
 
@@ -112,14 +112,14 @@ std::vector<std::size_t> cells_ready_for_new_element(std::span<const double> fra
 double take_frazil(const SlabOceanParams& p, double& frazil_volume, double element_volume);
 
 struct LateralMeltParams {
-  double m1 = 1.6e-6;           // m s-1 K^-m2, Maykut & Perovich (1987) melt-rate factor
-  double m2 = 1.36;             // 1, exponent of (SST - T_f)
-  double floe_diameter = 300.0; // m, D in the floe-size factor pi / (alpha D)
-  double alpha_shape = 0.66;    // 1, Rothrock & Thorndike (1984) floe shape factor
-  double rho_ice = constants::kRhoIce;      // kg m-3
-  double rho_snow = constants::kRhoSnow;    // kg m-3
+  double m1 = 1.6e-6;                     // m s-1 K^-m2, Maykut & Perovich (1987) melt-rate factor
+  double m2 = 1.36;                       // 1, exponent of (SST - T_f)
+  double floe_diameter = 300.0;           // m, D in the floe-size factor pi / (alpha D)
+  double alpha_shape = 0.66;              // 1, Rothrock & Thorndike (1984) floe shape factor
+  double rho_ice = constants::kRhoIce;    // kg m-3
+  double rho_snow = constants::kRhoSnow;  // kg m-3
   double latent_fusion = constants::kLatentFusion;  // J kg-1
-  double ice_salinity = 4.0;    // psu
+  double ice_salinity = 4.0;                        // psu
 };
 
 /// Fraction of the ice area melted laterally in one step in one cell:
@@ -141,12 +141,12 @@ void lateral_melt_fractions(const LateralMeltParams& p, const SlabOceanParams& s
 /// What lateral melt of a fraction f of one element moves (area, volume and snow scale by
 /// 1 - f, thickness unchanged).
 struct LateralMeltBooking {
-  double area = 0;         // m2 removed
-  double ice_mass = 0;     // kg melted (sidmasslat)
-  double snow_mass = 0;    // kg melted
-  double heat_to_ocean = 0;    // J, -L_f (ice + snow mass): taken from the mixed layer
+  double area = 0;                 // m2 removed
+  double ice_mass = 0;             // kg melted (sidmasslat)
+  double snow_mass = 0;            // kg melted
+  double heat_to_ocean = 0;        // J, -L_f (ice + snow mass): taken from the mixed layer
   double freshwater_to_ocean = 0;  // kg
-  double salt_to_ocean = 0;    // kg
+  double salt_to_ocean = 0;        // kg
 };
 LateralMeltBooking lateral_melt_element(const LateralMeltParams& p, double fraction,
                                         ColumnState& s);

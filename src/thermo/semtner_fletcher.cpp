@@ -27,10 +27,10 @@ const std::array<double, 12> SemtnerFletcherTable::sw_down = {
     0, 0, 30.7, 159.8, 285.7, 309.9, 219.5, 145.3, 59.7, 6.5, 0, 0};
 const std::array<double, 12> SemtnerFletcherTable::lw_down = {
     167.9, 166.3, 166.3, 187.2, 243.7, 290.6, 308.3, 301.9, 266.3, 224.4, 180.8, 175.9};
-const std::array<double, 12> SemtnerFletcherTable::sensible = {
-    19.0, 12.3, 11.6, 4.7, -7.3, -6.3, -4.8, -6.5, -2.7, 1.6, 9.0, 12.8};
-const std::array<double, 12> SemtnerFletcherTable::latent = {
-    0, -0.3, -0.5, -1.5, -7.4, -11.3, -10.3, -10.7, -6.3, -3.1, -0.2, -0.2};
+const std::array<double, 12> SemtnerFletcherTable::sensible = {19.0, 12.3, 11.6, 4.7, -7.3, -6.3,
+                                                               -4.8, -6.5, -2.7, 1.6, 9.0,  12.8};
+const std::array<double, 12> SemtnerFletcherTable::latent = {0,     -0.3,  -0.5, -1.5, -7.4, -11.3,
+                                                             -10.3, -10.7, -6.3, -3.1, -0.2, -0.2};
 
 double interpolate_monthly(const std::array<double, 12>& v, double t) {
   const double d = day_of_year(t);

@@ -14,21 +14,20 @@ inline double at(std::span<const double> v, std::size_t i) {
   return v.size() == 1 ? v[0] : v[i];
 }
 
-void check_forcing_size(std::span<const double> v, const char* name, std::size_t n,
-                        bool required) {
+void check_forcing_size(std::span<const double> v, const char* name, std::size_t n, bool required) {
   if (v.empty() && !required) return;
   if (v.size() != n && v.size() != 1) {
     std::ostringstream s;
-    s << "thermodynamics: forcing array '" << name << "' has " << v.size() << " values for "
-      << n << " elements; give one value per element or a single value for all";
+    s << "thermodynamics: forcing array '" << name << "' has " << v.size() << " values for " << n
+      << " elements; give one value per element or a single value for all";
     throw InputError(s.str());
   }
 }
 
 void check_columns(const ElementColumns& e) {
   const std::size_t n = e.size();
-  if (e.ice_volume.size() != n || e.snow_volume.size() != n ||
-      e.surface_temperature.size() != n || e.kind.size() != n) {
+  if (e.ice_volume.size() != n || e.snow_volume.size() != n || e.surface_temperature.size() != n ||
+      e.kind.size() != n) {
     throw InputError(
         "thermodynamics: element arrays ice_area, ice_volume, snow_volume, "
         "surface_temperature and kind must have the same length");
@@ -313,8 +312,7 @@ OpenWaterParams open_water_params(const Config& c) {
 }
 
 std::unique_ptr<Thermodynamics> make_thermodynamics(const Config& c) {
-  return make_thermodynamics(c.get_string("thermo.model"), zero_layer_params(c),
-                             thermo_options(c));
+  return make_thermodynamics(c.get_string("thermo.model"), zero_layer_params(c), thermo_options(c));
 }
 
 std::unique_ptr<Thermodynamics> make_thermodynamics(const std::string& name,

@@ -38,28 +38,28 @@ inline constexpr std::uint8_t kFixedKind = 1;  // ElementKind::Fixed
 /// `ocean_heat_flux` is read only with thermo.ocean_heat_flux_mode = prescribed;
 /// `ocean_stress` only with bulk.
 struct ElementForcing {
-  std::span<const double> sw_down;      // W m-2 (Faxa_swdn)
-  std::span<const double> lw_down;      // W m-2 (Faxa_lwdn)
-  std::span<const double> t_air;        // K (Sa_tbot)
-  std::span<const double> q_air;        // kg kg-1 (Sa_shum)
-  std::span<const double> wind_speed;   // m s-1 (|Sa_u, Sa_v|)
-  std::span<const double> rho_air;      // kg m-3 (Sa_dens)
-  std::span<const double> snowfall;     // kg m-2 s-1 (Faxa_snow)
-  std::span<const double> rain;         // kg m-2 s-1 (Faxa_rain)
-  std::span<const double> t_water;      // K (So_t)
-  std::span<const double> s_water;      // psu (So_s)
-  std::span<const double> ocean_stress; // N m-2, |tau_w| (from the dynamics' ocean drag)
+  std::span<const double> sw_down;          // W m-2 (Faxa_swdn)
+  std::span<const double> lw_down;          // W m-2 (Faxa_lwdn)
+  std::span<const double> t_air;            // K (Sa_tbot)
+  std::span<const double> q_air;            // kg kg-1 (Sa_shum)
+  std::span<const double> wind_speed;       // m s-1 (|Sa_u, Sa_v|)
+  std::span<const double> rho_air;          // kg m-3 (Sa_dens)
+  std::span<const double> snowfall;         // kg m-2 s-1 (Faxa_snow)
+  std::span<const double> rain;             // kg m-2 s-1 (Faxa_rain)
+  std::span<const double> t_water;          // K (So_t)
+  std::span<const double> s_water;          // psu (So_s)
+  std::span<const double> ocean_stress;     // N m-2, |tau_w| (from the dynamics' ocean drag)
   std::span<const double> ocean_heat_flux;  // W m-2 (Fioo_q style, ocean -> ice)
-  std::span<const double> sensible;     // W m-2, optional
-  std::span<const double> latent;       // W m-2, optional
+  std::span<const double> sensible;         // W m-2, optional
+  std::span<const double> latent;           // W m-2, optional
 };
 
 /// Budget totals over all elements of one call: the sum of the per-element ColumnBudget
 /// terms (in element order) and counts.
 struct ThermoTotals {
-  ColumnBudget sum;              // albedo and newton_iterations fields: max over elements
-  std::size_t columns = 0;       // mobile elements processed
-  std::size_t flagged = 0;       // elements flagged for removal
+  ColumnBudget sum;         // albedo and newton_iterations fields: max over elements
+  std::size_t columns = 0;  // mobile elements processed
+  std::size_t flagged = 0;  // elements flagged for removal
 };
 
 /// Add the budget terms of b into acc (masses, energies, exchanges).
@@ -84,8 +84,7 @@ class Thermodynamics {
   /// summed; `per_element` (optional) receives each. Flags elements as step_columns does,
   /// but adds to `remove`: flags already set (by step_columns) are kept; `remove` is
   /// resized (to zeros) only when its length is not the element count.
-  virtual LateralMeltBooking apply_lateral_melt(ElementColumns& e,
-                                                std::span<const double> fraction,
+  virtual LateralMeltBooking apply_lateral_melt(ElementColumns& e, std::span<const double> fraction,
                                                 std::vector<LateralMeltBooking>* per_element,
                                                 std::vector<char>& remove) const = 0;
 
@@ -95,8 +94,8 @@ class Thermodynamics {
 
 /// Slot-level options beyond the kernel parameters.
 struct ThermoOptions {
-  double a_min = 1.0e3;      // m2, elements below this ice area are flagged for removal
-  double h_min_new = 0.1;    // m, thickness of new elements made from frazil
+  double a_min = 1.0e3;    // m2, elements below this ice area are flagged for removal
+  double h_min_new = 0.1;  // m, thickness of new elements made from frazil
 };
 
 /// Declare every thermo.* key (model choice, albedo, i0, ocean flux mode, new ice, lateral

@@ -159,8 +159,8 @@ TEST(ThermoBudgetScene, MassAndEnergyCloseEveryStepWithCreationAndRemoval) {
     const ColumnBudget& b = tot.sum;
     // (snow-ice moves mass from the snow to the ice: no net term)
     const double col = b.basal_growth + b.snowfall + b.condensation_snow - b.top_melt_ice -
-                       b.top_melt_snow - b.basal_melt_ice - b.basal_melt_snow -
-                       b.sublimation_ice - b.sublimation_snow;
+                       b.top_melt_snow - b.basal_melt_ice - b.basal_melt_snow - b.sublimation_ice -
+                       b.sublimation_snow;
     const double dm_terms = col - (lm.ice_mass + lm.snow_mass) - removed_mass + st.frazil_mass;
     const double m1 = ice_mass();
     worst_mass = std::max(worst_mass, std::abs((m1 - m0) - dm_terms) / m0);
@@ -168,10 +168,10 @@ TEST(ThermoBudgetScene, MassAndEnergyCloseEveryStepWithCreationAndRemoval) {
     mb.add_frazil(st);
     ASSERT_NEAR(mb.net_ice() + mb.net_snow(), dm_terms, 1e-12 * (m0 + mb.magnitude()));
     check_mass_closure(mb, m0, m1, 1e-12, "T3 scene");
-    const double de_terms = b.heat_atm + b.sw_penetrating - lf * (b.snowfall + b.condensation_snow) +
-                            lf * (b.sublimation_ice + b.sublimation_snow) -
-                            (ls - lf) * b.vapour_from_ocean + heat_open_atm + st.heat_deep +
-                            st.heat_relaxation;
+    const double de_terms =
+        b.heat_atm + b.sw_penetrating - lf * (b.snowfall + b.condensation_snow) +
+        lf * (b.sublimation_ice + b.sublimation_snow) - (ls - lf) * b.vapour_from_ocean +
+        heat_open_atm + st.heat_deep + st.heat_relaxation;
     const double e1 = energy();
     // scale: the magnitudes of the two stores (E itself can nearly cancel in summer)
     double escale = lf * m0;
@@ -180,18 +180,19 @@ TEST(ThermoBudgetScene, MassAndEnergyCloseEveryStepWithCreationAndRemoval) {
     frazil_total += st.frazil_mass;
     lateral_total += lm.ice_mass;
     removed_total += removed_mass;
-    ASSERT_LE(worst_mass, 1e-12) << "step " << k << " dm " << (m1 - m0) << " col " << col
-                                 << " lat " << lm.ice_mass + lm.snow_mass << " removed "
-                                 << removed_mass << " frazil " << st.frazil_mass << " n " << n
-                                 << " now " << e.a.size() << " vapour " << b.vapour_from_ocean;
+    ASSERT_LE(worst_mass, 1e-12) << "step " << k << " dm " << (m1 - m0) << " col " << col << " lat "
+                                 << lm.ice_mass + lm.snow_mass << " removed " << removed_mass
+                                 << " frazil " << st.frazil_mass << " n " << n << " now "
+                                 << e.a.size() << " vapour " << b.vapour_from_ocean;
     ASSERT_LE(worst_energy, 1e-12) << "step " << k;
   }
   RecordProperty("worst_mass_rel", std::to_string(worst_mass));
   RecordProperty("worst_energy_rel", std::to_string(worst_energy));
-  std::printf("T3 scene: worst mass %.3g, worst energy %.3g, created %d, removed %d, frazil %.3g kg,"
-              " lateral %.3g kg, removed %.3g kg, elements at end %zu\n",
-              worst_mass, worst_energy, created, removed, frazil_total, lateral_total,
-              removed_total, e.a.size());
+  std::printf(
+      "T3 scene: worst mass %.3g, worst energy %.3g, created %d, removed %d, frazil %.3g kg,"
+      " lateral %.3g kg, removed %.3g kg, elements at end %zu\n",
+      worst_mass, worst_energy, created, removed, frazil_total, lateral_total, removed_total,
+      e.a.size());
   EXPECT_GT(created, 0);
   EXPECT_GT(removed, 0);
   EXPECT_GT(lateral_total, 0.0);

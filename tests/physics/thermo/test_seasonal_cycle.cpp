@@ -61,8 +61,8 @@ TEST(ThermoSeasonalCycle, SemtnerFletcherReachesPeriodicState) {
       yr.min = std::min(yr.min, h);
       yr.snow_max = std::max(yr.snow_max, s.snow_volume);
       if (y == years - 1 && (k + 1) % 24 == 0) {
-        std::fprintf(daily, "%d,%.6f,%.6f,%.4f,%.4f\n", (k + 1) / 24, h, s.snow_volume,
-                     s.t_surface, b.albedo);
+        std::fprintf(daily, "%d,%.6f,%.6f,%.4f,%.4f\n", (k + 1) / 24, h, s.snow_volume, s.t_surface,
+                     b.albedo);
       }
     }
     stats.push_back(yr);
@@ -72,8 +72,8 @@ TEST(ThermoSeasonalCycle, SemtnerFletcherReachesPeriodicState) {
   ASSERT_NE(ys, nullptr);
   std::fprintf(ys, "year,mean_m,max_m,min_m,snow_max_m\n");
   for (int y = 0; y < years; ++y) {
-    std::fprintf(ys, "%d,%.6f,%.6f,%.6f,%.6f\n", y + 1, stats[y].mean, stats[y].max,
-                 stats[y].min, stats[y].snow_max);
+    std::fprintf(ys, "%d,%.6f,%.6f,%.6f,%.6f\n", y + 1, stats[y].mean, stats[y].max, stats[y].min,
+                 stats[y].snow_max);
   }
   std::fclose(ys);
   const Year& last = stats.back();

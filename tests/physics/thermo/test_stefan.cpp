@@ -52,7 +52,7 @@ TEST(ThermoStefan, BareIceWithin0p1PercentAfter100Days) {
   RecordProperty("exact_m", std::to_string(exact));
   RecordProperty("rel_error_dt3600", std::to_string(e1));
   EXPECT_LT(e1, 1e-3);
-  EXPECT_NEAR(e1 / e2, 2.0, 0.1);  // first order in dt
+  EXPECT_NEAR(e1 / e2, 2.0, 0.1);    // first order in dt
   EXPECT_NEAR(exact, 1.5155, 1e-3);  // sqrt(0.04 + 2 * 2 * 20 * 8.64e6 / (917 * 3.34e5))
 }
 

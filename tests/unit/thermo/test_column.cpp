@@ -79,8 +79,8 @@ TEST(ThermoColumn, BudgetsCloseToRoundOffOverRandomStates) {
     // Salt: the ice holds S_ice/1000 of its mass; what it loses goes to the ocean.
     const double salt0 = 1e-3 * p.ice_salinity * p.rho_ice * s0.ice_volume;
     const double salt1 = 1e-3 * p.ice_salinity * p.rho_ice * s1.ice_volume;
-    ASSERT_LE(std::abs(salt1 - salt0 + b.salt_to_ocean), 1e-12 * (salt0 + 1e-3 * p.ice_salinity *
-                                                                              b.basal_growth))
+    ASSERT_LE(std::abs(salt1 - salt0 + b.salt_to_ocean),
+              1e-12 * (salt0 + 1e-3 * p.ice_salinity * b.basal_growth))
         << "sample " << k;
     // Freshwater: what the column loses (beyond sublimation) plus rain reaches the ocean.
     const double lost = (p.rho_ice * s0.ice_volume + p.rho_snow * s0.snow_volume) -
@@ -94,8 +94,8 @@ TEST(ThermoColumn, BudgetsCloseToRoundOffOverRandomStates) {
     const double rhs = b.heat_atm + b.sw_penetrating - lf * (b.snowfall + b.condensation_snow) +
                        lf * (b.sublimation_ice + b.sublimation_snow) -
                        (p.latent_sublimation - lf) * b.vapour_from_ocean;
-    const double escale = std::abs(e0) + lf * (b.basal_growth + b.snowfall) +
-                          std::abs(b.heat_atm) + std::abs(b.heat_ocean_used) + b.sw_penetrating;
+    const double escale = std::abs(e0) + lf * (b.basal_growth + b.snowfall) + std::abs(b.heat_atm) +
+                          std::abs(b.heat_ocean_used) + b.sw_penetrating;
     ASSERT_LE(std::abs(lhs - rhs), 1e-12 * escale) << "sample " << k;
     // Surface balance: frozen surface F_atm + F_c = 0; melting surface F_atm + F_c = f_melt.
     ASSERT_TRUE(std::isfinite(s1.t_surface));
@@ -215,8 +215,8 @@ TEST(ThermoColumn, AlbedoLimits) {
   EXPECT_NEAR(surface_albedo(a, 0.0, 0.0, kT0 - 20, kT0), a.ocean, 1e-15);
   const double deep = surface_albedo(a, 3.0, 10.0, kT0 - 20, kT0);
   EXPECT_NEAR(deep, a.snow_dry, 2e-3 * 0.2);
-  EXPECT_NEAR(surface_albedo(a, 3.0, a.h_snow_patch, kT0 - 20, kT0),
-              0.5 * (a.snow_dry + a.ice_dry), 1e-15);
+  EXPECT_NEAR(surface_albedo(a, 3.0, a.h_snow_patch, kT0 - 20, kT0), 0.5 * (a.snow_dry + a.ice_dry),
+              1e-15);
 }
 
 TEST(ThermoColumn, RemovalBookingGivesEverythingToTheOcean) {
@@ -253,6 +253,6 @@ TEST(ThermoColumn, CouplingFluxesAreRatesOfTheBudget) {
   EXPECT_NEAR(c.faii_swnet - c.fioi_swpen + p.emissivity * f.lw_down + c.faii_lwup + c.faii_sen +
                   c.faii_lat,
               -b.heat_conductive / (4.0 * dt), 1e-6);
-  EXPECT_NEAR(c.faii_evap, -(b.sublimation_snow + b.sublimation_ice - b.condensation_snow) /
-                               (4.0 * dt), 1e-18);
+  EXPECT_NEAR(c.faii_evap,
+              -(b.sublimation_snow + b.sublimation_ice - b.condensation_snow) / (4.0 * dt), 1e-18);
 }

@@ -98,8 +98,8 @@ TEST(ThermoSemtnerFletcher, MidMonthValuesAndInterpolation) {
   EXPECT_NEAR(interpolate_monthly(SemtnerFletcherTable::lw_down, 15.5 * day), 167.9, 1e-12);
   EXPECT_NEAR(interpolate_monthly(SemtnerFletcherTable::sw_down, 166.0 * day), 309.9, 1e-12);
   // halfway between mid-December (day 349.5) and mid-January (day 380.5 = 15.5 next year)
-  EXPECT_NEAR(interpolate_monthly(SemtnerFletcherTable::sensible, 365.0 * day),
-              0.5 * (12.8 + 19.0), 1e-12);
+  EXPECT_NEAR(interpolate_monthly(SemtnerFletcherTable::sensible, 365.0 * day), 0.5 * (12.8 + 19.0),
+              1e-12);
   // periodic in the year
   EXPECT_NEAR(interpolate_monthly(SemtnerFletcherTable::latent, 200 * day),
               interpolate_monthly(SemtnerFletcherTable::latent, (200 + 365) * day), 1e-12);

@@ -65,13 +65,13 @@ TEST(ThermoSlot, ZeroLayerSumsColumnsSkipsFixedAndFlagsMeltedOut) {
   std::vector<char> remove;
   const ThermoTotals tot = t->step_columns(86400, cols, f, &per, remove);
   EXPECT_EQ(tot.columns, 2u);
-  EXPECT_EQ(e.v[2], 1e6);  // fixed: untouched
+  EXPECT_EQ(e.v[2], 1e6);   // fixed: untouched
   EXPECT_EQ(remove[1], 1);  // 1 cm of ice gone in a summer day
   EXPECT_EQ(remove[0], 0);
   EXPECT_EQ(tot.flagged, 1u);
-  EXPECT_DOUBLE_EQ(tot.sum.top_melt_ice + tot.sum.basal_melt_ice,
-                   per[0].top_melt_ice + per[0].basal_melt_ice + per[1].top_melt_ice +
-                       per[1].basal_melt_ice);
+  EXPECT_DOUBLE_EQ(
+      tot.sum.top_melt_ice + tot.sum.basal_melt_ice,
+      per[0].top_melt_ice + per[0].basal_melt_ice + per[1].top_melt_ice + per[1].basal_melt_ice);
   // Removal booking of the flagged element.
   const RemovalBooking r = book_removal(t->params(), e.v[1], e.vs[1]);
   EXPECT_EQ(r.ice_mass, 0.0);
@@ -90,17 +90,18 @@ TEST(ThermoSlot, ForcingOfTheWrongLengthIsAnInputError) {
 TEST(ThermoSlot, ConfigKeysAndChecks) {
   Schema schema;
   declare_config(schema);
-  for (const char* k : {"thermo.model", "thermo.i0", "thermo.albedo_ice", "thermo.h_min_new",
-                        "thermo.ocean_heat_flux_mode", "thermo.a_min",
-                        "thermo.slab_ocean.mixed_layer_depth"}) {
+  for (const char* k :
+       {"thermo.model", "thermo.i0", "thermo.albedo_ice", "thermo.h_min_new",
+        "thermo.ocean_heat_flux_mode", "thermo.a_min", "thermo.slab_ocean.mixed_layer_depth"}) {
     EXPECT_NE(schema.find(k), nullptr) << k;
   }
   EXPECT_THROW(Config::from_yaml(schema, "thermo:\n  model: three_layer\n", "<t>"), ConfigError);
-  Config c = Config::from_yaml(
-      schema, "thermo:\n  albedo_ice: 0.5\n  albedo_ice_melt_drop: 0.6\n", "<t>");
+  Config c =
+      Config::from_yaml(schema, "thermo:\n  albedo_ice: 0.5\n  albedo_ice_melt_drop: 0.6\n", "<t>");
   EXPECT_THROW(zero_layer_params(c), ConfigError);
   Config d = Config::from_yaml(
-      schema, "thermo:\n  ocean_heat_flux_mode: prescribed\n  slab_ocean:\n    relaxation_time: 30 day\n",
+      schema,
+      "thermo:\n  ocean_heat_flux_mode: prescribed\n  slab_ocean:\n    relaxation_time: 30 day\n",
       "<t>");
   EXPECT_EQ(zero_layer_params(d).ocean_mode, OceanHeatFluxMode::Prescribed);
   EXPECT_DOUBLE_EQ(slab_ocean_params(d).relaxation_time, 30 * 86400.0);

@@ -32,7 +32,8 @@ TEST(ThermoSurfaceSweep, ConvergesEverywhere) {
               const double cond = p.k_ice / std::max(h + p.k_ice / p.k_snow * hs, p.h_cond_min);
               const SurfaceSolve r = solve_surface_temperature(p, f, sw_abs, cond, t_f);
               ++cases;
-              ASSERT_TRUE(r.converged) << t_air_c << " " << sw << " " << lw << " " << h << " " << hs;
+              ASSERT_TRUE(r.converged)
+                  << t_air_c << " " << sw << " " << lw << " " << h << " " << hs;
               ASSERT_TRUE(std::isfinite(r.t_surface));
               ASSERT_LE(r.t_surface, p.t_melt);
               ASSERT_GT(r.t_surface, 150.0);
