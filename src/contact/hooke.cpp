@@ -80,12 +80,19 @@ void HookeContact::on_rebuild(const ElementStore& e, const PairList& pairs) {
 
 namespace {
 
-// The pair loop: CSR over i (the i-element's force and torque stay in registers), scatter to
-// j. kShift: the list carries periodic image shifts.
+// Pairs are processed in blocks of kBlock: pass 1 runs the kernel over the block's pairs into
+// a small scratch that stays in L1 (no scatter, so the compiler vectorises it), pass 2 adds
+// the block's forces to both elements. kShift: the block carries periodic image shifts.
+constexpr std::size_t kBlock = 256;
+
+struct Scratch {
+  alignas(64) double fx[kBlock], fy[kBlock], ti[kBlock], tj[kBlock];
+};
+
 template <bool kShift>
-void hooke_loop(const HookeParams& p, ElementStore& e, const PairList& pairs,
-                const double* __restrict m_eff, double* __restrict xi_x,
-                double* __restrict xi_y, double dt) {
+void hooke_range(const HookeParams& p, ElementStore& e, const PairList& pairs, std::size_t begin,
+                 std::size_t end, const double* __restrict m_eff, double* __restrict xi_x,
+                 double* __restrict xi_y, double dt) {
   const double* __restrict x = e.x.data();
   const double* __restrict y = e.y.data();
   const double* __restrict vx = e.vx.data();
@@ -95,77 +102,54 @@ void hooke_loop(const HookeParams& p, ElementStore& e, const PairList& pairs,
   double* __restrict fx = e.fx.data();
   double* __restrict fy = e.fy.data();
   double* __restrict tq = e.torque.data();
-  const std::uint32_t* __restrict jj = pairs.j.data();
-  const std::uint32_t* __restrict off = pairs.offset.data();
+  const std::uint32_t* __restrict pi = pairs.i.data();
+  const std::uint32_t* __restrict pj = pairs.j.data();
   const double* __restrict sx = kShift ? pairs.shift_x.data() : nullptr;
   const double* __restrict sy = kShift ? pairs.shift_y.data() : nullptr;
-  const std::size_t n = e.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t k0 = off[i], k1 = off[i + 1];
-    if (k0 == k1) continue;
-    const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], omi = om[i], ri = rad[i];
-    double fxi = 0, fyi = 0, tqi = 0;
-    for (std::uint32_t k = k0; k < k1; ++k) {
-      const std::uint32_t j = jj[k];
+  Scratch sc;
+  for (std::size_t b0 = begin; b0 < end; b0 += kBlock) {
+    const std::size_t nb = std::min(kBlock, end - b0);
+    const std::uint32_t* __restrict bi = pi + b0;
+    const std::uint32_t* __restrict bj = pj + b0;
+    const double* __restrict bm = m_eff + b0;
+    double* __restrict bxx = xi_x + b0;
+    double* __restrict bxy = xi_y + b0;
+#pragma GCC ivdep
+    for (std::size_t q = 0; q < nb; ++q) {
+      const std::uint32_t i = bi[q], j = bj[q];
       HookePairState s;
-      s.dx = xi - x[j];
-      s.dy = yi - y[j];
+      s.dx = x[i] - x[j];
+      s.dy = y[i] - y[j];
       if constexpr (kShift) {
-        s.dx -= sx[k];
-        s.dy -= sy[k];
+        s.dx -= sx[b0 + q];
+        s.dy -= sy[b0 + q];
       }
-      s.dvx = vxi - vx[j];
-      s.dvy = vyi - vy[j];
-      s.r_i = ri;
+      s.dvx = vx[i] - vx[j];
+      s.dvy = vy[i] - vy[j];
+      s.r_i = rad[i];
       s.r_j = rad[j];
-      s.omega_i = omi;
+      s.omega_i = om[i];
       s.omega_j = om[j];
-      s.m_eff = m_eff[k];
-      s.xi_x = xi_x[k];
-      s.xi_y = xi_y[k];
+      s.m_eff = bm[q];
+      s.xi_x = bxx[q];
+      s.xi_y = bxy[q];
       const HookePairResult r = hooke_pair(p, s, dt);
-      xi_x[k] = r.xi_x;
-      xi_y[k] = r.xi_y;
-      fxi += r.fx;
-      fyi += r.fy;
-      tqi += r.torque_i;
-      fx[j] -= r.fx;
-      fy[j] -= r.fy;
-      tq[j] += r.torque_j;
+      bxx[q] = r.xi_x;
+      bxy[q] = r.xi_y;
+      sc.fx[q] = r.fx;
+      sc.fy[q] = r.fy;
+      sc.ti[q] = r.torque_i;
+      sc.tj[q] = r.torque_j;
     }
-    fx[i] += fxi;
-    fy[i] += fyi;
-    tq[i] += tqi;
-  }
-}
-
-// The same for a list that is not grouped by i (no CSR offsets).
-void hooke_loop_flat(const HookeParams& p, ElementStore& e, const PairList& pairs,
-                     const double* m_eff, double* xi_x, double* xi_y, double dt) {
-  const bool shift = pairs.has_shifts();
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const std::uint32_t i = pairs.i[k], j = pairs.j[k];
-    HookePairState s;
-    s.dx = e.x[i] - e.x[j] - (shift ? pairs.shift_x[k] : 0.0);
-    s.dy = e.y[i] - e.y[j] - (shift ? pairs.shift_y[k] : 0.0);
-    s.dvx = e.vx[i] - e.vx[j];
-    s.dvy = e.vy[i] - e.vy[j];
-    s.r_i = e.radius[i];
-    s.r_j = e.radius[j];
-    s.omega_i = e.omega[i];
-    s.omega_j = e.omega[j];
-    s.m_eff = m_eff[k];
-    s.xi_x = xi_x[k];
-    s.xi_y = xi_y[k];
-    const HookePairResult r = hooke_pair(p, s, dt);
-    xi_x[k] = r.xi_x;
-    xi_y[k] = r.xi_y;
-    e.fx[i] += r.fx;
-    e.fy[i] += r.fy;
-    e.torque[i] += r.torque_i;
-    e.fx[j] -= r.fx;
-    e.fy[j] -= r.fy;
-    e.torque[j] += r.torque_j;
+    for (std::size_t q = 0; q < nb; ++q) {
+      const std::uint32_t i = bi[q], j = bj[q];
+      fx[i] += sc.fx[q];
+      fy[i] += sc.fy[q];
+      tq[i] += sc.ti[q];
+      fx[j] -= sc.fx[q];
+      fy[j] -= sc.fy[q];
+      tq[j] += sc.tj[q];
+    }
   }
 }
 
@@ -176,13 +160,11 @@ void HookeContact::add_forces(ElementStore& e, const PairList& pairs, const Doma
   if (!tracking_ || xi_x_.size() != pairs.size() || m_eff_.size() != pairs.size()) {
     throw std::logic_error("HookeContact::add_forces: on_rebuild was not called for this list");
   }
-  const bool csr = pairs.offset.size() == e.size() + 1;
-  if (!csr) {
-    hooke_loop_flat(params_, e, pairs, m_eff_.data(), xi_x_.data(), xi_y_.data(), dt);
-  } else if (pairs.has_shifts()) {
-    hooke_loop<true>(params_, e, pairs, m_eff_.data(), xi_x_.data(), xi_y_.data(), dt);
-  } else {
-    hooke_loop<false>(params_, e, pairs, m_eff_.data(), xi_x_.data(), xi_y_.data(), dt);
+  const std::size_t split = pairs.has_shifts() ? pairs.shifted_begin : pairs.size();
+  hooke_range<false>(params_, e, pairs, 0, split, m_eff_.data(), xi_x_.data(), xi_y_.data(), dt);
+  if (pairs.has_shifts()) {
+    hooke_range<true>(params_, e, pairs, split, pairs.size(), m_eff_.data(), xi_x_.data(),
+                      xi_y_.data(), dt);
   }
 }
 

@@ -92,7 +92,7 @@ inline HookePairResult hooke_pair(const HookeParams& p, const HookePairState& s,
   const bool slip = ft2 > cap * cap;
   // Slip: scale the force to the cap and the spring to match (see the header comment).
   const double scale = slip ? cap / std::sqrt(ft2) : 1.0;
-  const double c = p.kt > 0 ? gt / p.kt : 0.0;
+  const double c = p.kt > 0 ? s.m_eff * (p.gamma_t / p.kt) : 0.0;  // m_eff gamma_t / kt, s
   const double sxix = scale * (xix + c * vtx) - c * vtx;
   const double sxiy = scale * (xiy + c * vty) - c * vty;
   xix = slip ? sxix : xix;

@@ -89,10 +89,7 @@ const std::vector<std::size_t>& NeighborList::build(ElementStore& e, const Domai
   built_ = true;
   bound_ = 0.0;
   ++builds_;
-  if (n == 0) {
-    pairs_.offset.assign(1, 0);
-    return perm_;
-  }
+  if (n == 0) return perm_;
 
   // Periodic positions are wrapped here, and only here: the image shifts stored with the
   // pairs stay valid until the next build only if no position jumps by a period in between.
@@ -197,8 +194,8 @@ const std::vector<std::size_t>& NeighborList::build(ElementStore& e, const Domai
     }
   }
 
-  // Orient each pair by global id (i = lower id; the shift moves to the other side) and group
-  // by i (stable counting sort -> CSR).
+  // Orient each pair by global id (i = lower id; the shift moves to the other side), then
+  // order: unshifted pairs by i, then shifted pairs by i (stable counting sort).
   const std::size_t np = pa.size();
   for (std::size_t k = 0; k < np; ++k) {
     if (e.id[pa[k]] > e.id[pb[k]]) {
@@ -209,26 +206,28 @@ const std::vector<std::size_t>& NeighborList::build(ElementStore& e, const Domai
       }
     }
   }
-  auto& off = pairs_.offset;
-  off.assign(n + 1, 0);
-  for (std::size_t k = 0; k < np; ++k) ++off[pa[k] + 1];
-  for (std::size_t k = 0; k < n; ++k) off[k + 1] += off[k];
+  // Bucket b = i for unshifted pairs, n + i for shifted ones.
+  std::vector<std::uint32_t> count(2 * n + 1, 0);
+  auto bucket = [&](std::size_t k) {
+    const bool shifted = periodic && (psx[k] != 0.0 || psy[k] != 0.0);
+    return static_cast<std::size_t>(pa[k]) + (shifted ? n : 0);
+  };
+  for (std::size_t k = 0; k < np; ++k) ++count[bucket(k) + 1];
+  for (std::size_t b = 0; b < 2 * n; ++b) count[b + 1] += count[b];
+  pairs_.shifted_begin = count[n];
   pairs_.i.resize(np);
   pairs_.j.resize(np);
   if (periodic) {
     pairs_.shift_x.resize(np);
     pairs_.shift_y.resize(np);
   }
-  {
-    std::vector<std::uint32_t> fill(off.begin(), off.end() - 1);
-    for (std::size_t k = 0; k < np; ++k) {
-      const std::uint32_t q = fill[pa[k]]++;
-      pairs_.i[q] = pa[k];
-      pairs_.j[q] = pb[k];
-      if (periodic) {
-        pairs_.shift_x[q] = psx[k];
-        pairs_.shift_y[q] = psy[k];
-      }
+  for (std::size_t k = 0; k < np; ++k) {
+    const std::uint32_t q = count[bucket(k)]++;
+    pairs_.i[q] = pa[k];
+    pairs_.j[q] = pb[k];
+    if (periodic) {
+      pairs_.shift_x[q] = psx[k];
+      pairs_.shift_y[q] = psy[k];
     }
   }
 

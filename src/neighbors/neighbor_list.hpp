@@ -8,8 +8,8 @@
 // Layout of the PairList produced here:
 //  * each pair is oriented by global id: id[i[k]] < id[j[k]] (the canonical order of
 //    ARCHITECTURE "Parallelism"), the image shift is added to x_j, y_j;
-//  * pairs are grouped by i in ascending local index (CSR: pairs of element e are
-//    k in [offset[e], offset[e+1]));
+//  * pairs without an image shift come first, sorted by i; then the pairs that cross a
+//    periodic side (PairList::shifted_begin), sorted by i;
 //  * at each build, positions are first wrapped into the domain along periodic directions
 //    (only here: between builds a position may leave the domain by up to skin / 2, and the
 //    stored image shifts stay valid because no position jumps by a period);

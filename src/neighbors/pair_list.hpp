@@ -3,8 +3,9 @@
 // For pair k: element indices i[k], j[k] (local indices into the ElementStore), and, in a
 // periodic domain, the image shift that is added to x_j, y_j to get the nearest image
 // (shift_x/shift_y are empty when no direction is periodic).
-// offset is the CSR index by i when the list is grouped by i (NeighborList builds it so):
-// the pairs of element e are k in [offset[e], offset[e+1]); empty when not grouped.
+// shifted_begin splits the list: pairs [0, shifted_begin) have a zero shift (kernels may skip
+// reading it), pairs [shifted_begin, size()) cross a periodic side. NeighborList sorts each
+// part by i. When there are no shifts, shifted_begin is size().
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -14,7 +15,7 @@ namespace floes {
 struct PairList {
   std::vector<std::uint32_t> i, j;
   std::vector<double> shift_x, shift_y;
-  std::vector<std::uint32_t> offset;
+  std::size_t shifted_begin = 0;
   std::size_t size() const { return i.size(); }
   bool has_shifts() const { return !shift_x.empty(); }
   void clear() {
@@ -22,7 +23,7 @@ struct PairList {
     j.clear();
     shift_x.clear();
     shift_y.clear();
-    offset.clear();
+    shifted_begin = 0;
   }
 };
 

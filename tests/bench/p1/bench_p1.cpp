@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -125,7 +126,7 @@ struct Options {
 };
 
 struct RunResult {
-  double loop_s = 0, ke0 = 0, ke1 = 0, z = 0, pairs_per_element = 0;
+  double loop_s = 0, cpu_s = 0, ke0 = 0, ke1 = 0, z = 0, pairs_per_element = 0;
   std::size_t builds = 0, n = 0;
   double t_kick = 0, t_check = 0, t_force = 0, t_build = 0;
 };
@@ -216,6 +217,12 @@ RunResult run_once(const Packing& base, const Options& o) {
 
   // Velocity Verlet in fused form: the kick of each pass is the second half kick of the last
   // sub-step plus the first half kick of this one (dt/2 on the first pass).
+  auto cpu_now = [] {
+    timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+  };
+  const double c0 = cpu_now();
   const auto t0 = Clock::now();
   auto tp = t0;
   auto lap = [&](double& acc) {
@@ -238,6 +245,7 @@ RunResult run_once(const Packing& base, const Options& o) {
   }
   half_kick_explicit(e, inv, 0.5 * o.dt);
   res.loop_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  res.cpu_s = cpu_now() - c0;
   res.builds = nl.builds() - builds0;
   res.ke1 = kinetic_energy(e);
   res.z = 2.0 * HookeContact::count_contacts(e, nl.pairs()) / static_cast<double>(e.size());
@@ -280,9 +288,10 @@ int main(int argc, char** argv) {
       const double rate = static_cast<double>(res.n) * o.steps / res.loop_s;
       rates.push_back(rate);
       std::printf(
-          "floes rep %d: N=%zu steps=%d loop=%.4f s element_steps_per_s=%.4e builds=%zu "
+          "floes rep %d: N=%zu steps=%d loop=%.4f s cpu=%.1f%% element_steps_per_s=%.4e per_cpu_s=%.4e builds=%zu "
           "pairs/elem=%.3f contacts/elem=%.4f KE %.6g -> %.6g\n",
-          r + 1, res.n, o.steps, res.loop_s, rate, res.builds, res.pairs_per_element, res.z,
+          r + 1, res.n, o.steps, res.loop_s, 100.0 * res.cpu_s / res.loop_s, rate,
+          static_cast<double>(res.n) * o.steps / res.cpu_s, res.builds, res.pairs_per_element, res.z,
           res.ke0, res.ke1);
       if (o.profile) {
         const double tot = res.t_kick + res.t_check + res.t_force + res.t_build;

@@ -42,16 +42,17 @@ ElementStore random_packing(std::size_t n, const Domain& d, double rmin, double 
 // The list's pairs as sorted id pairs, checking layout invariants on the way.
 IdPairs listed_pairs(const ElementStore& e, const PairList& p, const Domain& d, double skin) {
   IdPairs out;
-  EXPECT_EQ(p.offset.size(), e.size() + 1);
   EXPECT_EQ(p.has_shifts(), d.periodic_x || d.periodic_y);
+  EXPECT_LE(p.shifted_begin, p.size());
+  if (!p.has_shifts()) EXPECT_EQ(p.shifted_begin, p.size());
   for (std::size_t k = 0; k < p.size(); ++k) {
     const std::uint32_t i = p.i[k], j = p.j[k];
     EXPECT_LT(e.id[i], e.id[j]);                        // canonical orientation
-    EXPECT_GE(k, p.offset[i]);                          // CSR grouping by i
-    EXPECT_LT(k, p.offset[i + 1]);
+    if (k > 0 && k != p.shifted_begin) EXPECT_LE(p.i[k - 1], i);  // each part sorted by i
     EXPECT_FALSE(e.is_fixed(i) && e.is_fixed(j));
     const double sx = p.has_shifts() ? p.shift_x[k] : 0.0;
     const double sy = p.has_shifts() ? p.shift_y[k] : 0.0;
+    EXPECT_EQ(k >= p.shifted_begin, sx != 0.0 || sy != 0.0);  // the two parts of the list
     const double dx = e.x[j] + sx - e.x[i], dy = e.y[j] + sy - e.y[i];
     const double cut = e.radius[i] + e.radius[j] + skin;
     EXPECT_LT(dx * dx + dy * dy, cut * cut);            // the shift gives the listed image
