@@ -796,14 +796,24 @@ InitialElements build_initial_elements(const Config& config, const Domain& domai
                       "and the land mask)");
   }
 
-  // Power diagram of the new discs followed by the existing elements.
+  // Power diagram of the new discs followed by the existing mobile elements (which keep
+  // their cells). Existing fixed elements (coast, normally on land cells) are obstacles for
+  // placement only, so the new cells tile all the ocean.
   Packing all = discs;
   for (std::size_t k = 0; k < existing.size(); ++k) {
+    if (store.is_fixed(k)) continue;
     double px = existing.x[k], py = existing.y[k];
     domain.wrap_position(px, py);
     all.push(px, py, existing.r[k]);
   }
-  const PowerDiagram diagram = power_diagram(domain, all.x, all.y, all.r, area_land);
+  PowerDiagram diagram;
+  try {
+    diagram = power_diagram(domain, all.x, all.y, all.r, area_land);
+  } catch (const InputError& e) {
+    if (kind != "file") throw;
+    throw InputError(config.get_string("packing.file") + " (packing.file): " + e.what() +
+                     " (element k is on data line k+1 of the file)");
+  }
   const PackingStats stats = res.packing;
   res = add_elements(store, discs, diagram, ice, columns);
   res.packing = stats;

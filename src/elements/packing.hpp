@@ -158,9 +158,11 @@ InitialElements add_elements(ElementStore& store, const Packing& packing,
 void declare_packing_config(Schema& schema);
 
 /// The scene's initial elements: the packing of packing.kind (hexagonal | random | file |
-/// none) in `domain` outside `land`, its power diagram (with the elements already in `store`,
-/// e.g. fixed coast elements, as obstacles that keep their cells), the new elements appended
-/// to `store`, and their shared-edge list for bonds. A relative packing.file is resolved
+/// none) in `domain` outside `land`, its power diagram, the new elements appended to
+/// `store`, and their shared-edge list for bonds. Elements already in `store` are obstacles
+/// for placement; fixed ones (coast, on land cells) take no part in the power diagram, so
+/// the new elements' areas add up to the ocean area (of packing.box); mobile ones keep their
+/// cells. A relative packing.file is resolved
 /// against the directory of the configuration file. Errors: ConfigError naming the key,
 /// InputError naming the file and line.
 InitialElements build_initial_elements(const Config& config, const Domain& domain,

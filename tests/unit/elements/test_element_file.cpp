@@ -110,6 +110,20 @@ TEST(ElementFile, BuildsElementsThroughConfig) {
   ASSERT_EQ(res.edges.size(), 1u);
   EXPECT_NEAR(res.edges[0].length, 20.0, 1e-12);  // the bisector x = 15 across the domain
   std::remove(path.c_str());
+
+  // An element outside the closed domain: the error names the file and the element.
+  const std::string out = write_temp("floes_elements_out.csv", "x y r thickness\n10 10 1 1\n40 10 1 1\n");
+  cfg.set_override("packing.file=" + out);
+  ElementStore store2;
+  try {
+    build_initial_elements(cfg, d, {}, store2);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(out), std::string::npos) << m;
+    EXPECT_NE(m.find("element 1"), std::string::npos) << m;
+  }
+  std::remove(out.c_str());
 }
 
 TEST(LammpsData, ReadsSphereAtomsAndVelocities) {

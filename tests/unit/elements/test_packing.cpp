@@ -237,7 +237,7 @@ TEST(Elements, BuiltFromConfigFillOceanExactly) {
   Domain d{0, 60e3, 0, 40e3, false, true};
   const std::vector<Rect> land = {{0, 5e3, 0, 40e3}, {5e3, 20e3, 30e3, 40e3}};
   ElementStore store;
-  // One fixed coast element already in the store keeps its cell as an obstacle.
+  // One fixed coast element already in the store: an obstacle for placement.
   ElementInit coast;
   coast.x = 5.5e3;
   coast.y = 20e3;
@@ -258,10 +258,10 @@ TEST(Elements, BuiltFromConfigFillOceanExactly) {
     EXPECT_GE(std::hypot(store.x[k] - coast.x, store.y[k] - coast.y),
               store.radius[k] + coast.radius - 1e-3 * 600);
   }
-  // Ocean area = domain - land; the coast element's cell is not part of the new elements.
+  // The new elements tile the ocean (domain minus land); the fixed element only kept
+  // discs off its footprint.
   const double ocean = d.area() - 5e3 * 40e3 - 15e3 * 10e3;
-  EXPECT_LT(a, ocean);
-  EXPECT_GT(a, ocean - 4 * M_PI * 1e6);
+  EXPECT_NEAR(a, ocean, 1e-10 * ocean);
   EXPECT_NEAR(v, 2 * a, 1e-12 * v);
   for (const BondEdge& e : res.edges) {
     EXPECT_GE(e.i, 1u);
