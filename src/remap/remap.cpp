@@ -89,8 +89,15 @@ void RemapWeights::build(const Grid& grid, const ElementStore& st, const RemapPa
         if (a > 0.0) local.push_back({static_cast<std::int64_t>(grid.index(i, j)), a});
       }
   };
-  for (std::size_t e = 0; e < ne; ++e) {
-    w_.startVec(static_cast<std::int64_t>(e));  // column e (cells come in increasing order)
+  order_.resize(ne);
+  column_.resize(ne);
+  for (std::size_t e = 0; e < ne; ++e) order_[e] = e;
+  std::sort(order_.begin(), order_.end(),
+            [&](std::size_t a, std::size_t b) { return st.id[a] < st.id[b]; });
+  for (std::size_t k = 0; k < ne; ++k) column_[order_[k]] = k;
+  for (std::size_t k = 0; k < ne; ++k) {
+    const std::size_t e = order_[k];
+    w_.startVec(static_cast<std::int64_t>(k));  // column k (cells come in increasing order)
     if (st.is_fixed(e) && !params.include_fixed) continue;
     const double x = st.x[e], y = st.y[e], r = st.radius[e];
     local.clear();
@@ -130,7 +137,7 @@ void RemapWeights::build(const Grid& grid, const ElementStore& st, const RemapPa
       continue;
     }
     mapped_[e] = 1;
-    for (const Entry& en : local) w_.insertBack(en.c, static_cast<std::int64_t>(e)) = en.a / total;
+    for (const Entry& en : local) w_.insertBack(en.c, static_cast<std::int64_t>(k)) = en.a / total;
   }
   w_.finalize();
 }
@@ -140,7 +147,8 @@ std::vector<double> RemapWeights::to_grid(const std::vector<double>& q) const {
     throw Error("remap: element field has " + std::to_string(q.size()) +
                 " values, the weights were built for " + std::to_string(element_count()) +
                 " elements (rebuild the weights after adding or removing elements)");
-  Eigen::Map<const Eigen::VectorXd> qe(q.data(), static_cast<Eigen::Index>(q.size()));
+  Eigen::VectorXd qe(static_cast<Eigen::Index>(q.size()));
+  for (std::size_t k = 0; k < q.size(); ++k) qe[static_cast<Eigen::Index>(k)] = q[order_[k]];
   std::vector<double> out(cell_count());
   Eigen::Map<Eigen::VectorXd> oc(out.data(), static_cast<Eigen::Index>(out.size()));
   oc = w_ * qe;
@@ -152,9 +160,9 @@ std::vector<double> RemapWeights::to_elements_per_ice_area(const std::vector<dou
     throw Error("remap: grid field has " + std::to_string(f.size()) + " values, the grid has " +
                 std::to_string(cell_count()) + " cells");
   Eigen::Map<const Eigen::VectorXd> fc(f.data(), static_cast<Eigen::Index>(f.size()));
+  const Eigen::VectorXd oe = w_.transpose() * fc;
   std::vector<double> out(element_count());
-  Eigen::Map<Eigen::VectorXd> oe(out.data(), static_cast<Eigen::Index>(out.size()));
-  oe = w_.transpose() * fc;
+  for (std::size_t k = 0; k < out.size(); ++k) out[order_[k]] = oe[static_cast<Eigen::Index>(k)];
   return out;
 }
 
@@ -186,6 +194,9 @@ GridIceState remap_ice_state(const Grid& grid, const ElementStore& st, const Rem
   for (std::size_t e = 0; e < ne; ++e) {
     px[e] = st.mass[e] * st.vx[e];
     py[e] = st.mass[e] * st.vy[e];
+  }
+  for (std::size_t k = 0; k < ne; ++k) {  // in id order, like the grid sums
+    const std::size_t e = w.column_element(k);
     if (w.is_mapped(e)) {
       s.element_ice_area += st.ice_area[e];
       s.element_ice_volume += st.ice_volume[e];

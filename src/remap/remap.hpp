@@ -51,9 +51,18 @@ class RemapWeights {
   /// Only the cells in each disc's bounding box are visited.
   void build(const Grid& grid, const ElementStore& store, const RemapParams& params = {});
 
-  /// (cells x elements), column-major (one column per element, rows = ocean cells in
-  /// increasing index); column e is empty for skipped (fixed or unmapped) elements.
+  /// (cells x elements), column-major: column k holds the weights of element
+  /// column_element(k), the columns in increasing global id so that every grid sum adds the
+  /// elements in id order, whatever their order in the store (bit-for-bit restarts and
+  /// reorderings). Rows are ocean cells; skipped (fixed or unmapped) elements have empty
+  /// columns.
   const Matrix& matrix() const { return w_; }
+  std::size_t column_element(std::size_t k) const { return order_[k]; }
+  std::size_t element_column(std::size_t e) const { return column_[e]; }
+  /// w_ec (0 when the disc does not reach the cell).
+  double weight(std::size_t cell, std::size_t element) const {
+    return w_.coeff(static_cast<std::int64_t>(cell), static_cast<std::int64_t>(column_[element]));
+  }
   std::size_t cell_count() const { return static_cast<std::size_t>(w_.rows()); }
   std::size_t element_count() const { return static_cast<std::size_t>(w_.cols()); }
   /// True when element e is on the grid (sum_c w_ec = 1).
@@ -75,6 +84,7 @@ class RemapWeights {
 
  private:
   Matrix w_;
+  std::vector<std::size_t> order_, column_;  // column -> element, element -> column
   std::vector<std::uint8_t> mapped_;
   std::vector<std::int64_t> unmapped_ids_;
 };

@@ -3,6 +3,7 @@
 // grid edges; plus the transpose (flux) weights, land-aware sampling and coast elements.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -134,7 +135,7 @@ TEST(RemapG1, ConservationAndBounds) {
     for (RemapWeights::Matrix::InnerIterator it(w.matrix(), k); it; ++it) {
       EXPECT_TRUE(g.is_ocean(static_cast<std::size_t>(it.row())));
       EXPECT_GT(it.value(), 0.0);
-      colsum[it.col()] += it.value();
+      colsum[w.column_element(static_cast<std::size_t>(it.col()))] += it.value();
     }
   int straddling_land = 0, straddling_edge = 0;
   for (std::size_t e = 0; e < st.size(); ++e) {
@@ -219,8 +220,7 @@ TEST(RemapG1, WeightsOfStraddlingElementsMatchSampling) {
       }
     EXPECT_LT(total, 0.97 * kPi * r * r) << "element " << e << " should straddle land or edge";
     for (std::size_t c = 0; c < g.size(); ++c)
-      EXPECT_NEAR(w.matrix().coeff(static_cast<std::int64_t>(c), static_cast<std::int64_t>(e)),
-                  a[c] / total, 1e-3)
+      EXPECT_NEAR(w.weight(c, e), a[c] / total, 1e-3)
           << "element " << e << " cell " << c;
   }
 }
@@ -410,15 +410,15 @@ TEST(RemapG1, PeriodicImages) {
   // Image at x = 103 km overlaps the last column [90, 100] km.
   const double right = disc_rect_overlap(103e3, 25e3, 8e3, 90e3, 100e3, 20e3, 30e3);
   EXPECT_GT(right, 0.0);
-  EXPECT_NEAR(w.matrix().coeff(g.index(9, 2), 0), right / disc, 1e-14);
-  EXPECT_NEAR(w.matrix().coeff(g.index(0, 2), 0),
+  EXPECT_NEAR(w.weight(g.index(9, 2), 0), right / disc, 1e-14);
+  EXPECT_NEAR(w.weight(g.index(0, 2), 0),
               disc_rect_overlap(3e3, 25e3, 8e3, 0, 10e3, 20e3, 30e3) / disc, 1e-14);
   double colsum = 0;
   for (RemapWeights::Matrix::InnerIterator it(w.matrix(), 0); it; ++it) colsum += it.value();
   EXPECT_NEAR(colsum, 1.0, 1e-14);
   // Without periodicity the part beyond the edge is renormalised onto the inside cells.
   w.build(g, st);
-  EXPECT_EQ(w.matrix().coeff(g.index(9, 2), 0), 0.0);
+  EXPECT_EQ(w.weight(g.index(9, 2), 0), 0.0);
   // Periodic sampling wraps between the last and the first centre.
   std::vector<double> f(g.size());
   for (int j = 0; j < 6; ++j)
@@ -428,4 +428,24 @@ TEST(RemapG1, PeriodicImages) {
   const auto v = s.sample(f);
   EXPECT_NEAR(v[0], 2.0, 1e-12);          // halfway between x = -5 km (3) and 5 km (1)
   EXPECT_NEAR(v[1], 0.6 * 3 + 0.4 * 1, 1e-12);  // 4 km right of the last centre at 95 km
+}
+
+TEST(RemapG1, GridSumsDoNotDependOnStoreOrder) {
+  const Grid g = test_grid();
+  ElementStore st = random_elements(g, 500, 21);
+  RemapWeights w;
+  w.build(g, st);
+  const GridIceState a = remap_ice_state(g, st, w);
+  std::vector<std::size_t> perm(st.size());
+  for (std::size_t k = 0; k < perm.size(); ++k) perm[k] = perm.size() - 1 - k;
+  std::mt19937 rng(4);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  st.reorder(perm);
+  w.build(g, st);
+  const GridIceState b = remap_ice_state(g, st, w);
+  for (std::size_t c = 0; c < g.size(); ++c) {  // bit-for-bit
+    EXPECT_EQ(a.ice_area[c], b.ice_area[c]);
+    EXPECT_EQ(a.momentum_x[c], b.momentum_x[c]);
+  }
+  EXPECT_EQ(a.element_ice_area, b.element_ice_area);
 }
