@@ -24,6 +24,8 @@ constexpr double kLatticeSlack = 1e-9;
 // at once; this speeds the relaxation several-fold.
 constexpr double kPushMargin = 5.0;
 constexpr double kPushMarginMax = 0.01;
+// Random packing: extra positions tried per disc during random sequential addition.
+constexpr int kAdditionAttempts = 30;
 
 std::uint64_t splitmix64(std::uint64_t& state) {
   std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
@@ -148,6 +150,29 @@ class CellList {
     }
   }
 
+  /// Incremental use: start empty, insert discs one by one, query the inserted ones.
+  void start_incremental(std::size_t capacity) {
+    head_.assign(static_cast<std::size_t>(nx_) * ny_, kNone);
+    next_.assign(capacity, kNone);
+  }
+  void insert(std::size_t k, double px, double py) {
+    const std::size_t c = cell_of(px, py);
+    next_[k] = head_[c];
+    head_[c] = k;
+  }
+  /// f(k, dx, dy) for every inserted disc k in the cells around (px, py); d = x_k - p.
+  template <class F>
+  void for_each_inserted_near(double px, double py, const std::vector<double>& x,
+                              const std::vector<double>& y, F&& f) const {
+    std::size_t cells[9];
+    const int nn = neighbours(cell_of(px, py), cells);
+    for (int q = 0; q < nn; ++q) {
+      for (std::size_t k = head_[cells[q]]; k != kNone; k = next_[k]) {
+        f(k, dx(x[k] - px), dy(y[k] - py));
+      }
+    }
+  }
+
   /// f(i, j, dx, dy) once for every pair i < j in neighbouring cells; d = x_j - x_i.
   template <class F>
   void for_each_pair(const std::vector<double>& x, const std::vector<double>& y, F&& f) const {
@@ -170,10 +195,12 @@ class CellList {
   }
 
  private:
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
   FillBox b_;
   int nx_ = 1, ny_ = 1;
   double hx_ = 1, hy_ = 1;
   std::vector<std::size_t> cell_, start_, items_;
+  std::vector<std::size_t> head_, next_;
 };
 
 /// Admission tests shared by the packings: inside the box (closed directions), in the ocean,
@@ -466,6 +493,57 @@ Packing random_packing(const Domain& domain, const RandomPackingParams& p,
 
   const std::size_t n = out.size();
   CellList cells(b, 2 * c);
+  // Random sequential addition, largest disc first: each kept disc tries up to
+  // kAdditionAttempts more admissible positions and takes the first clear of the discs
+  // placed so far (or the one with the least summed overlap). This leaves far less overlap
+  // for the relaxation than the plain draws.
+  {
+    std::vector<std::size_t> by_size(n);
+    for (std::size_t k = 0; k < n; ++k) by_size[k] = k;
+    std::stable_sort(by_size.begin(), by_size.end(),
+                     [&](std::size_t u, std::size_t v) { return out.r[u] > out.r[v]; });
+    Packing placed;
+    placed.x.reserve(n);
+    placed.y.reserve(n);
+    placed.r.reserve(n);
+    cells.start_incremental(n);
+    const auto overlap_sum = [&](double px, double py, double rr) {
+      double sum = 0;
+      cells.for_each_inserted_near(px, py, placed.x, placed.y,
+                                   [&](std::size_t k, double ddx, double ddy) {
+                                     const double s2 = rr + placed.r[k];
+                                     const double d2 = ddx * ddx + ddy * ddy;
+                                     if (d2 < s2 * s2) sum += s2 - std::sqrt(d2);
+                                   });
+      return sum;
+    };
+    for (std::size_t k : by_size) {
+      const double rr = out.r[k];
+      double bx = out.x[k], by = out.y[k];
+      double best = overlap_sum(bx, by, rr);
+      for (int attempt = 0; attempt < kAdditionAttempts && best > 0; ++attempt) {
+        const double ux = rng.uniform(), uy = rng.uniform();
+        const double xlo = b.px ? b.x0 : b.x0 + rr, xhi = b.px ? b.x1 : b.x1 - rr;
+        const double ylo = b.py ? b.y0 : b.y0 + rr, yhi = b.py ? b.y1 : b.y1 - rr;
+        double px = xlo + (xhi - xlo) * ux;
+        double py = ylo + (yhi - ylo) * uy;
+        admit.wrap(px, py);
+        const double ov = overlap_sum(px, py, rr);
+        if (ov >= best) continue;
+        double qx, qy;
+        if (!admit.in_box(px, py, rr) || !admit.in_ocean(px, py, rr) ||
+            admit.existing_overlap(px, py, rr, qx, qy) > 0) {
+          continue;
+        }
+        best = ov;
+        bx = px;
+        by = py;
+      }
+      cells.insert(placed.size(), bx, by);
+      placed.push(bx, by, rr);
+    }
+    out = std::move(placed);
+  }
   // Sort the discs along the cell list once, so neighbours stay near in memory.
   {
     cells.build(out.x, out.y);

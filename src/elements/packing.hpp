@@ -80,11 +80,12 @@ Packing hexagonal_packing(const Domain& domain, const HexagonalParams& params,
                           const Placement& placement = {});
 
 /// Random polydisperse packing: radii uniform in [radius_min, radius_max]; centres drawn
-/// uniformly (random sequential addition without overlap test) until the disc area reaches
-/// area_fraction of the box, then overlaps are removed by Jacobi relaxation: each
-/// overlapping pair is pushed apart along its centre line by its overlap, the smaller disc
-/// moving more (weights r_j^2 / (r_i^2 + r_j^2)); moves that would leave the ocean are
-/// halved, then refused. Stops when every overlap is below overlap_tolerance * radius_min;
+/// uniformly until the disc area reaches area_fraction of the box (draws on land dropped);
+/// then random sequential addition, largest first (each disc tries 30 more positions for
+/// one clear of those placed); then overlaps are removed by Gauss–Seidel sweeps: each
+/// overlapping pair is pushed apart along its centre line by its overlap (plus a small
+/// gap), the smaller disc moving more (weights r_j^2 / (r_i^2 + r_j^2)); moves that would
+/// leave the ocean are halved, then refused. Stops when every overlap is below overlap_tolerance * radius_min;
 /// after max_iterations, discs still overlapping beyond it are removed (and counted).
 /// Deterministic: the same seed gives the same packing bit for bit.
 struct RandomPackingParams {

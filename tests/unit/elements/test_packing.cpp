@@ -162,9 +162,9 @@ TEST(RandomPacking, GoldenValuesForSeed7) {
   rp.seed = 7;
   const Packing p = random_packing(d, rp);
   ASSERT_EQ(p.size(), 153u);
-  EXPECT_EQ(p.x[0], 0.83738460097999834);
-  EXPECT_EQ(p.y[5], 1.4373005564845283);
-  EXPECT_EQ(p.r[152], 0.766524771295088);
+  EXPECT_EQ(p.x[0], 1.2742037990897443);
+  EXPECT_EQ(p.y[5], 0.083115356961240047);
+  EXPECT_EQ(p.r[152], 0.65213163937218144);
 }
 
 TEST(RandomPacking, AvoidsLandAndExistingElements) {
