@@ -43,10 +43,24 @@ def pick_times(spec, n):
 
 def time_label(ds, k):
     t = ds["time"].values[k]
+    if hasattr(t, "strftime"):  # cftime dates (noleap, 360_day calendars)
+        return t.strftime("%Y-%m-%d %H:%M")
     try:
         return np.datetime_as_string(t, unit="h").replace("T", " ") + ":00"
     except (TypeError, ValueError):
         return str(t)
+
+
+def time_axis(ds):
+    """Values to plot against and an axis label: dates, or days since the first record for
+    calendars numpy cannot hold (cftime objects)."""
+    t = ds["time"].values
+    if np.issubdtype(t.dtype, np.datetime64):
+        return t, None
+    if t.size and hasattr(t[0], "strftime"):
+        days = np.array([(x - t[0]).total_seconds() / 86400.0 for x in t])
+        return days, f"days since {t[0].strftime('%Y-%m-%d %H:%M')} ({t[0].calendar})"
+    return t, "time"
 
 
 def draw_map(ax, ds, var, k, vmin, vmax):
@@ -132,7 +146,7 @@ def main():
     series = [s for s in ("siarean", "siareas", "sivoln", "sivols", "siextentn") if s in ds]
     if series and n > 0:
         fig, ax1 = plt.subplots(figsize=(7, 3.6))
-        t = ds["time"].values
+        t, tlabel = time_axis(ds)
         for s in [s for s in series if s.startswith("siarea") or s.startswith("siext")]:
             ax1.plot(t, ds[s].values, marker="o", ms=3, label=f"{s} ({ds[s].attrs.get('units')})")
         ax1.set_ylabel("area (1e6 km2)")
@@ -145,7 +159,10 @@ def main():
         h2, l2 = ax2.get_legend_handles_labels()
         ax1.legend(h1 + h2, l1 + l2, fontsize=8, loc="best")
         ax1.set_title("global sea-ice area and volume", fontsize=10)
-        fig.autofmt_xdate()
+        if tlabel:
+            ax1.set_xlabel(tlabel)
+        else:
+            fig.autofmt_xdate()
         fig.tight_layout()
         path = os.path.join(out, f"{stem}_series.png")
         fig.savefig(path, dpi=110)

@@ -65,11 +65,12 @@ void put_common_globals(int ncid, const OutputMetadata& m, const std::string& pa
   nc::put_text(ncid, NC_GLOBAL, "realm", "seaIce", path);
   nc::put_text(ncid, NC_GLOBAL, "floes_version", FLOES_VERSION, path);
   nc::put_text(ncid, NC_GLOBAL, "history", now_utc() + " written by floes " + FLOES_VERSION, path);
-  nc::put_text(ncid, NC_GLOBAL, "reference_date", format_date(m.reference_date), path);
+  nc::put_text(ncid, NC_GLOBAL, "reference_date", format_datetime(m.reference_date), path);
+  nc::put_text(ncid, NC_GLOBAL, "calendar", calendar_name(m.calendar), path);
   nc::put_text(ncid, NC_GLOBAL, "config", m.config_text.empty() ? "(none)" : m.config_text, path);
 }
 
-std::string time_units(const CivilTime& ref) { return "seconds since " + format_date(ref); }
+std::string time_units(const DateTime& ref) { return "seconds since " + format_datetime(ref); }
 
 }  // namespace
 
@@ -137,8 +138,6 @@ const VariableMeta* find_history_variable(const std::string& name) {
 
 void declare_io_config(Schema& s) {
   s.add_string("io.output_dir", "output", "folder for history and element snapshot files");
-  s.add_string("io.reference_date", "2000-01-01 00:00:00",
-               "date of model time 0 (YYYY-MM-DD[ HH:MM:SS], proleptic Gregorian calendar)");
   s.add_string("io.title", "floes sea-ice run", "title global attribute of the output files");
   s.add_bool("io.history.enabled", true, "write gridded SIMIP history files");
   s.add_double("io.history.interval", 86400.0, "s", 1e-6, {},
@@ -161,11 +160,14 @@ OutputMetadata metadata_from_config(const Config& c) {
   OutputMetadata m;
   m.title = c.get_string("io.title");
   m.config_text = c.to_yaml(false);
-  try {
-    m.reference_date = parse_date(c.get_string("io.reference_date"), "io.reference_date");
-  } catch (const Error& e) {
-    c.fail("io.reference_date", e.what());
+  if (c.schema().find("run.start")) {
+    try {
+      m.reference_date = parse_datetime(c.get_string("run.start"));
+    } catch (const Error& e) {
+      c.fail("run.start", e.what());
+    }
   }
+  if (c.schema().find("run.calendar")) m.calendar = parse_calendar(c.get_string("run.calendar"));
   return m;
 }
 }  // namespace
@@ -403,7 +405,7 @@ void HistoryWriter::add_step(const GriddedFields& step) {
 std::string HistoryWriter::path_for(double t) const {
   std::string name = p_.prefix;
   if (p_.split != "none") {
-    const CivilTime c = add_seconds(p_.meta.reference_date, t);
+    const DateTime c = add_seconds(p_.meta.reference_date, t, p_.meta.calendar);
     char buf[32];
     if (p_.split == "month")
       std::snprintf(buf, sizeof buf, "_%04d-%02d", c.year, c.month);
@@ -444,7 +446,7 @@ void HistoryWriter::open_file(const std::string& path) {
   nc::put_text(id, vt, "standard_name", "time", tmp);
   nc::put_text(id, vt, "long_name", "time", tmp);
   nc::put_text(id, vt, "units", time_units(p_.meta.reference_date), tmp);
-  nc::put_text(id, vt, "calendar", "proleptic_gregorian", tmp);
+  nc::put_text(id, vt, "calendar", calendar_name(p_.meta.calendar), tmp);
   nc::put_text(id, vt, "axis", "T", tmp);
   bnds_id_ = -1;
   if (!p_.snapshot) {
@@ -662,7 +664,7 @@ void ElementSnapshotWriter::open() {
   };
   const int vt = def("time", NC_DOUBLE, ds, "", "time of the snapshot", "time");
   nc::put_text(ncid_, vt, "units", time_units(p_.meta.reference_date), tmp);
-  nc::put_text(ncid_, vt, "calendar", "proleptic_gregorian", tmp);
+  nc::put_text(ncid_, vt, "calendar", calendar_name(p_.meta.calendar), tmp);
   const int vc = def("element_count", NC_INT, ds, "", "number of elements in the snapshot", "");
   nc::put_text(ncid_, vc, "sample_dimension", "element", tmp);
   def("id", NC_INT64, de, "", "global element id (never reused)", "");

@@ -5,7 +5,7 @@
 // file per month or year if asked. docs/user-guide-output.md describes the files.
 //
 // Model-agnostic: each coupling step the caller hands a GriddedFields (name -> field on the
-// grid, the step length and its end time in seconds since io.reference_date); the writer
+// grid, the step length and its end time in seconds since run.start); the writer
 // accumulates and writes a record at every interval end. Files are written under
 // "<name>.tmp" and renamed to "<name>" when complete, so an interrupted run never leaves a
 // file that looks whole.
@@ -17,7 +17,7 @@
 #include "elements/element_store.hpp"
 #include "grid/grid.hpp"
 #include "grid/gridded_fields.hpp"
-#include "io/calendar.hpp"
+#include "core/calendar.hpp"
 
 namespace floes {
 
@@ -48,14 +48,15 @@ struct OutputMetadata {
   std::string title = "floes sea-ice run";
   std::string source;       // default: "floes <FLOES_VERSION> discrete-element sea ice"
   std::string config_text;  // YAML echo of the run's configuration
-  CivilTime reference_date;
+  DateTime reference_date;  // model time 0 (run.start)
+  Calendar calendar = Calendar::Standard;  // run.calendar: the time axis's CF calendar
 };
 
 struct HistoryParams {
   bool enabled = true;  // io.history.enabled (the writer itself ignores it)
   std::string output_dir = "output";
   std::string prefix = "floes_history";
-  double interval = 86400.0;    // s, > 0; interval ends fall on multiples since the reference
+  double interval = 86400.0;    // s, > 0; interval ends fall on multiples since run.start
   bool snapshot = false;        // false: time means; true: instantaneous values at interval ends
   std::string split = "none";   // none | month | year (by the start of each record's interval)
   std::vector<std::string> fields;  // empty: every catalogue field handed in the first step
@@ -63,7 +64,9 @@ struct HistoryParams {
   OutputMetadata meta;
 };
 
-/// Keys io.* (output folder, reference date, title, history and element snapshot schedules).
+/// Keys io.* (output folder, title, history and element snapshot schedules). The time axis
+/// uses the model's run.start and run.calendar when the schema has them (else 2000-01-01,
+/// standard calendar).
 void declare_io_config(Schema& schema);
 HistoryParams history_params_from_config(const Config& config);
 

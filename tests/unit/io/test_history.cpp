@@ -6,7 +6,7 @@
 
 #include "core/config.hpp"
 #include "core/error.hpp"
-#include "io/calendar.hpp"
+#include "core/calendar.hpp"
 #include "io/history_writer.hpp"
 
 using namespace floes;
@@ -45,7 +45,7 @@ HistoryParams params(const std::string& dir) {
   p.interval = 86400.0;
   p.meta.title = "unit test";
   p.meta.config_text = "grid:\n  nx: 3\n";
-  p.meta.reference_date = parse_date("2000-01-30", "test");
+  p.meta.reference_date = parse_datetime("2000-01-30");
   return p;
 }
 
@@ -73,22 +73,6 @@ GriddedFields step_at(const Grid& g, double t, double dt) {
 }
 
 }  // namespace
-
-TEST(Calendar, KnownDays) {
-  EXPECT_EQ(days_from_civil(1970, 1, 1), 0);
-  EXPECT_EQ(days_from_civil(2000, 3, 1), 11017);
-  int y, m, d;
-  civil_from_days(11016, y, m, d);
-  EXPECT_EQ(y, 2000);
-  EXPECT_EQ(m, 2);
-  EXPECT_EQ(d, 29);  // leap year
-  const CivilTime ref = parse_date("2000-01-30 06:00", "t");
-  const CivilTime t = add_seconds(ref, 3 * 86400.0);
-  EXPECT_EQ(format_date(t), "2000-02-02 06:00:00");
-  EXPECT_DOUBLE_EQ(seconds_between(ref, t), 3 * 86400.0);
-  EXPECT_THROW(parse_date("2000-02-30", "io.reference_date"), Error);
-  EXPECT_THROW(parse_date("yesterday", "io.reference_date"), Error);
-}
 
 TEST(History, TimeMeansBoundsNamesAndRename) {
   const std::string dir = "hist_means";
@@ -128,6 +112,7 @@ TEST(History, TimeMeansBoundsNamesAndRename) {
   EXPECT_DOUBLE_EQ(time[1], 129600.0);
   EXPECT_EQ(att(ncid, varid(ncid, "time"), "units"), "seconds since 2000-01-30 00:00:00");
   EXPECT_EQ(att(ncid, varid(ncid, "time"), "bounds"), "time_bnds");
+  EXPECT_EQ(att(ncid, varid(ncid, "time"), "calendar"), "standard");
   const int vs = varid(ncid, "siconc");
   EXPECT_EQ(att(ncid, vs, "units"), "%");
   EXPECT_EQ(att(ncid, vs, "standard_name"), "sea_ice_area_fraction");
@@ -268,6 +253,27 @@ TEST(History, MonthSplitAndSnapshots) {
   nc_close(ncid);
 }
 
+TEST(History, NoLeapCalendarSplit) {
+  // noleap: 2001-02-27 + 2 days is 2001-03-01 (no Feb 29 in any year).
+  const std::string dir = "hist_noleap";
+  fs::remove_all(dir);
+  const Grid g = small_grid();
+  HistoryParams p = params(dir);
+  p.meta.reference_date = parse_datetime("2004-02-28");
+  p.meta.calendar = Calendar::NoLeap;
+  p.split = "month";
+  HistoryWriter w(g, p);
+  for (int k = 1; k <= 8; ++k) w.add_step(step_at(g, k * 21600.0, 21600.0));  // 2 days
+  w.finalize();
+  EXPECT_TRUE(fs::exists(dir + "/hist_2004-02.nc"));
+  EXPECT_TRUE(fs::exists(dir + "/hist_2004-03.nc"));  // day 2 is March 1 in noleap
+  int ncid;
+  ASSERT_EQ(nc_open((dir + "/hist_2004-03.nc").c_str(), NC_NOWRITE, &ncid), NC_NOERR);
+  EXPECT_EQ(att(ncid, varid(ncid, "time"), "calendar"), "noleap");
+  EXPECT_EQ(att(ncid, varid(ncid, "time"), "units"), "seconds since 2004-02-28 00:00:00");
+  nc_close(ncid);
+}
+
 TEST(History, InterruptedRunLeavesOnlyTemporaryFile) {
   const std::string dir = "hist_interrupted";
   fs::remove_all(dir);
@@ -301,10 +307,17 @@ TEST(History, ErrorsNameFileAndKey) {
     EXPECT_NE(std::string(e.what()).find("io.history.fields"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("sithik"), std::string::npos) << e.what();
   }
-  Config ok = Config::from_yaml(s, "io:\n  history:\n    fields: siconc, sithick\n    interval: 6 hours\n", "run.yaml");
+  s.add_string("run.start", "2000-01-01", "start");
+  s.add_choice("run.calendar", "noleap", {"standard", "noleap", "360_day"}, "calendar");
+  Config ok = Config::from_yaml(
+      s, "run:\n  start: 2001-05-01 12:00\n  calendar: 360_day\nio:\n  history:\n"
+         "    fields: siconc, sithick\n    interval: 6 hours\n",
+      "run.yaml");
   const HistoryParams hp = history_params_from_config(ok);
   EXPECT_EQ(hp.fields.size(), 2u);
   EXPECT_DOUBLE_EQ(hp.interval, 21600.0);
+  EXPECT_EQ(hp.meta.calendar, Calendar::Day360);
+  EXPECT_EQ(format_datetime(hp.meta.reference_date), "2001-05-01 12:00:00");
   // A listed field the model does not provide is a clear error.
   HistoryParams p2 = params("hist_missing");
   p2.fields = {"siu"};

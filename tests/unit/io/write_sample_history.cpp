@@ -60,7 +60,8 @@ int main(int argc, char** argv) {
     hp.interval = 86400.0;
     hp.meta.title = "floes sample history (io test)";
     hp.meta.config_text = "grid:\n  nx: 40\n  ny: 36\n  dx: 25 km\n";
-    hp.meta.reference_date = parse_date("2001-03-01", "sample");
+    hp.meta.reference_date = parse_datetime("2001-03-01");
+    hp.meta.calendar = Calendar::NoLeap;
     HistoryWriter writer(grid, hp);
     ElementSnapshotParams ep;
     ep.path = std::string(argv[1]) + "/floes_elements.nc";
