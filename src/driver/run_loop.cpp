@@ -20,8 +20,6 @@ namespace floes {
 Schema build_schema() {
   Schema s;
   s.add_string("run.name", "floes scene", "title of the scene, written to the output files");
-  s.add_string("run.start", "2000-01-01", "start date, YYYY-MM-DD or YYYY-MM-DD HH:MM:SS");
-  s.add_choice("run.calendar", "noleap", {"standard", "noleap", "360_day"}, "model calendar (CF)");
   s.add_double("run.duration", 5 * 86400.0, "s", 0.0, {}, "simulated time, e.g. '5 day'");
   s.add_double("run.coupling_interval", 3600.0, "s", 1e-9, {},
                "coupling interval: the thermodynamic step; dynamics sub-steps inside it");

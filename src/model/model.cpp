@@ -19,6 +19,10 @@ void Model::declare_config(Schema& s) {
   declare_velocity_field_config(s);
   declare_scene_config(s);
   declare_wall_config(s);
+  ThermoStage::declare_config(s);
+  s.add_string("run.start", "2000-01-01",
+               "start date of the run (model time 0), YYYY-MM-DD or YYYY-MM-DD HH:MM:SS");
+  s.add_choice("run.calendar", "noleap", {"standard", "noleap", "360_day"}, "model calendar (CF)");
   s.add_choice("forcing.source", "analytic", {"analytic", "coupled"},
                "where winds, currents and the atmosphere/ocean state come from: the analytic "
                "fields of forcing.wind/forcing.ocean, or import fields set by a coupler or the "
@@ -88,6 +92,7 @@ Model::Model(const Config& cfg) : grid_(Grid::from_config(cfg)) {
   imports_set_.assign(import_field_info().size(), 0);
   for (const auto& f : export_field_info()) exports_.emplace_back(grid_.size(), f.default_value);
   walls_ = make_walls(cfg, domain_, wall_params_);
+  thermo_ = std::make_unique<ThermoStage>(cfg, grid_, coupled_);
   wind_ = make_wind_field(cfg, domain_);
   current_ = make_current_field(cfg, domain_);
 
@@ -146,6 +151,7 @@ Model::Model(const Config& cfg) : grid_(Grid::from_config(cfg)) {
     rebuild_neighbors();
     compute_forces(0.0);  // forces at t = 0 for the first half kick (no spring increment)
   }
+  remap_and_export();  // weights and gridded state of the initial elements
 }
 
 void Model::initialize_elements(const Config& cfg) {
@@ -300,6 +306,21 @@ void Model::remap_and_export() {
     over_ice(tau_air_x_, 1.0, ex[idx("Faii_taux")]);
     over_ice(tau_air_y_, 1.0, ex[idx("Faii_tauy")]);
   }
+  if (thermo_->enabled() && thermo_->element_fluxes().melth.size() == n) {
+    const auto& fl = thermo_->element_fluxes();
+    over_ice(fl.melth, 1.0, ex[idx("Fioi_melth")]);
+    over_ice(fl.swpen, 1.0, ex[idx("Fioi_swpen")]);
+    over_ice(fl.meltw, 1.0, ex[idx("Fioi_meltw")]);
+    over_ice(fl.salt, 1.0, ex[idx("Fioi_salt")]);
+    over_ice(fl.lat, 1.0, ex[idx("Faii_lat")]);
+    over_ice(fl.sen, 1.0, ex[idx("Faii_sen")]);
+    over_ice(fl.lwup, 1.0, ex[idx("Faii_lwup")]);
+    over_ice(fl.evap, 1.0, ex[idx("Faii_evap")]);
+    over_ice(fl.swnet, 1.0, ex[idx("Faii_swnet")]);
+    for (const char* a : {"Si_avsdr", "Si_avsdf", "Si_anidr", "Si_anidf"}) {
+      over_ice(fl.albedo, 1.0, ex[idx(a)]);  // broadband albedo in all four bands
+    }
+  }
   if (tau_ocean_x_.size() == n) {
     // Fioi_tau*: the stress of the ice on the ocean, the opposite of the ocean's on the ice.
     over_ice(tau_ocean_x_, -1.0, ex[idx("Fioi_taux")]);
@@ -391,6 +412,23 @@ void Model::advance(double dt_couple) {
   stages_.push_back(Stage::SampleForcing);
   if (dynamics_on_) sample_forcing();
   stages_.push_back(Stage::Thermodynamics);
+  if (thermo_->enabled() && !elements_.empty()) {
+    ThermoInputs in;
+    in.time = time_;
+    in.dt = dt_couple;
+    in.tau_air_x = &tau_air_x_;
+    in.tau_air_y = &tau_air_y_;
+    in.tau_ocean_x = &tau_ocean_x_;
+    in.tau_ocean_y = &tau_ocean_y_;
+    in.imports = coupled_ ? &imports_ : nullptr;
+    if (thermo_->step(in, weights_, grid_ice_, elements_)) needs_rebuild_ = true;
+    // Masses changed (tilt force) and elements may have come or gone: sample again.
+    if (dynamics_on_) sample_forcing();
+    if (tau_ocean_x_.size() != elements_.size()) {
+      tau_ocean_x_.assign(elements_.size(), 0.0);
+      tau_ocean_y_.assign(elements_.size(), 0.0);
+    }
+  }
   stages_.push_back(Stage::Dynamics);
   if (dynamics_on_ && !elements_.empty()) {
     run_dynamics(dt_couple);

@@ -17,6 +17,7 @@
 #include "forcing/velocity_fields.hpp"
 #include "grid/grid.hpp"
 #include "remap/remap.hpp"
+#include "model/thermo_stage.hpp"
 #include "neighbors/neighbor_list.hpp"
 
 namespace floes {
@@ -71,6 +72,8 @@ class Model {
   /// An export field on the grid, filled by the Export stage of the last advance().
   const std::vector<double>& export_field(const std::string& name) const;
   bool coupled_forcing() const { return coupled_; }
+  /// The thermodynamics stage: budgets of the last step, slab-ocean state.
+  const ThermoStage& thermo() const { return *thermo_; }
   /// The lab-scene walls with their current positions and last reactions.
   const std::vector<Wall>& walls() const { return walls_; }
 
@@ -102,6 +105,7 @@ class Model {
   std::unique_ptr<NeighborList> neighbors_;  // null when there is no contact model
   std::unique_ptr<ContactModel> contact_;    // null for contact.model = none
   std::unique_ptr<VelocityField> wind_, current_;
+  std::unique_ptr<ThermoStage> thermo_;
   std::vector<Wall> walls_;                  // lab-scene walls (empty: none)
   WallParams wall_params_;
   AirDragParams air_;

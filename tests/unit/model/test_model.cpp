@@ -31,9 +31,12 @@ Config make_config(const std::string& yaml) {
   return Config::from_yaml(schema, yaml, "test.yaml");
 }
 
-// A 200 km box without land holding the elements of an element file.
+// A 200 km box without land holding the elements of an element file; no thermodynamics
+// unless `extra` asks for it.
 std::string scene(const std::string& element_file, const std::string& extra) {
-  return "grid: {nx: 10, ny: 10, dx: 20 km, dy: 20 km}\n"
+  const bool thermo = extra.find("thermo:") != std::string::npos;
+  return std::string(thermo ? "" : "thermo: {model: none}\n") +
+         "grid: {nx: 10, ny: 10, dx: 20 km, dy: 20 km}\n"
          "packing: {kind: file, file: " + element_file + "}\n" + extra;
 }
 
@@ -156,4 +159,37 @@ TEST(Model, WallOnAPeriodicSideIsAConfigError) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("walls.left.enabled"), std::string::npos) << e.what();
   }
+}
+
+TEST(Model, MassBudgetClosesWithFrazilCreationAndRemoval) {
+  // T3 at scene level: dynamics, zero-layer columns, a slab ocean that freezes frazil into new
+  // elements under a cold atmosphere, and thin elements melted away by a prescribed ocean heat
+  // flux and removed. The ice+snow mass budget closes to 1e-12 every coupling step.
+  // Four small elements start below thermo.a_min and are removed at the first step.
+  std::string rows = "x y r thickness snow_depth vx area\n";
+  for (int k = 0; k < 4; ++k) {
+    rows += std::to_string(30e3 + 40e3 * k) + " 40e3 300 0.5 0.01 0.02 5e5\n";
+    rows += std::to_string(30e3 + 40e3 * k) + " 160e3 3e3 2.0 0.1 -0.02 1e8\n";
+  }
+  const std::string f = temp_file("budget.txt", rows);
+  Model m(make_config(scene(f,
+                            "thermo: {model: zero_layer, ocean: slab, atm: {t_air: 240, lw_down: "
+                            "150, snowfall: 1e-5}, ocean_heat_flux_mode: prescribed, "
+                            "ocean_heat_flux: 5, h_min_new: 0.01, new_element_radius: 1 km, a_min: 1e6}\n"
+                            "contact: {model: hooke, hooke: {kn: 1e4}}\n"
+                            "domain: {periodic_x: true, periodic_y: true}\n"
+                            "forcing: {wind: {kind: uniform, u: 5, v: 2}}\n")));
+  std::size_t created = 0, removed = 0;
+  double worst = 0;
+  for (int h = 0; h < 48; ++h) {
+    m.advance(3600.0);
+    const StepBudget& b = m.thermo().budget();
+    worst = std::max(worst, b.relative_error());
+    created += b.created;
+    removed += b.removed_count;
+  }
+  EXPECT_LE(worst, 1e-12);
+  EXPECT_GT(created, 0u);
+  EXPECT_EQ(removed, 4u);
+  EXPECT_GT(m.thermo().budget().terms.growth_water, 0.0);
 }

@@ -1,0 +1,104 @@
+#pragma once
+// The Thermodynamics stage of a coupling step (ARCHITECTURE step 3): column physics of every
+// element, lateral melt, removal of vanished elements, the open-water mixed layer with
+// frazil, and new elements from frazil; with the ice+snow mass budget closed to round-off.
+// Owned and called by Model::advance; the physics lives in src/thermo.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/calendar.hpp"
+#include "elements/element_store.hpp"
+#include "grid/grid.hpp"
+#include "remap/remap.hpp"
+#include "thermo/budget.hpp"
+#include "thermo/semtner_fletcher.hpp"
+#include "thermo/thermodynamics.hpp"
+
+namespace floes {
+
+class Schema;
+class Config;
+
+/// The ice and snow mass budget of one coupling step (PHYSICS §6, VERIFICATION T3): the
+/// named terms (thermo::MassBudget, SIMIP names) and the store's mass before and after, kg.
+/// The store is the ice and snow of mobile elements plus the frazil waiting in the cells.
+struct StepBudget {
+  thermo::MassBudget terms;
+  double mass_before = 0, mass_after = 0;
+  std::size_t created = 0;        // new elements from frazil
+  std::size_t removed_count = 0;  // elements removed (below thermo.a_min or melted away)
+  /// |Δmass − (sources − sinks)| / mass_before (0 for an empty ocean).
+  double relative_error() const;
+};
+
+struct ThermoInputs {
+  double time = 0;                      // s since run.start, start of the step
+  double dt = 0;                        // s
+  const std::vector<double>* tau_air_x = nullptr;   // per element, N m-2 (wind speed)
+  const std::vector<double>* tau_air_y = nullptr;
+  const std::vector<double>* tau_ocean_x = nullptr; // per element, N m-2 (u*)
+  const std::vector<double>* tau_ocean_y = nullptr;
+  // Coupled imports on the grid (nullptr when forcing.source = analytic).
+  const std::vector<std::vector<double>>* imports = nullptr;
+};
+
+class ThermoStage {
+ public:
+  static void declare_config(Schema& schema);
+  ThermoStage(const Config& config, const Grid& grid, bool coupled);
+  ~ThermoStage();
+
+  /// False for thermo.model = none (the stage then costs nothing).
+  bool enabled() const { return enabled_; }
+
+  /// Run the stage over one coupling step. `weights` and `ice` are the remap of the current
+  /// element positions. Returns true when elements were added or removed.
+  bool step(const ThermoInputs& in, const RemapWeights& weights, const GridIceState& ice,
+            ElementStore& elements);
+
+  const StepBudget& budget() const { return budget_; }
+  /// Mixed-layer temperature per cell (K) of the slab ocean or the fixed/imported SST.
+  const std::vector<double>& sst() const { return sst_; }
+  const std::vector<double>& frazil_volume() const { return frazil_; }
+  /// Per-element fluxes of the last step, per unit ice area (for the Export stage):
+  /// heat, fresh water and salt to the ocean, penetrating shortwave, and the atmospheric
+  /// terms; each a vector over elements.
+  struct ElementFluxes {
+    std::vector<double> melth, meltw, salt, swpen, lat, sen, lwup, evap, swnet, albedo;
+  };
+  const ElementFluxes& element_fluxes() const { return fluxes_; }
+
+ private:
+  void element_forcing(const ThermoInputs& in, const RemapWeights& w, const ElementStore& e);
+  void atmosphere_on_cells(const ThermoInputs& in, std::vector<thermo::OpenWaterForcing>& f) const;
+  bool create_from_frazil(ElementStore& e, const GridIceState& ice);
+
+  const Grid* grid_;
+  bool enabled_ = false;
+  bool coupled_ = false;
+  std::unique_ptr<thermo::Thermodynamics> kernel_;
+  thermo::ThermoOptions options_;
+  thermo::LateralMeltParams lateral_;
+  thermo::SlabOceanParams slab_params_;
+  thermo::OpenWaterParams open_water_;
+  std::string atmosphere_, ocean_;
+  thermo::SemtnerFletcherParams semtner_;
+  DateTime start_;
+  Calendar calendar_ = Calendar::NoLeap;
+  // constant atmosphere
+  double sw_ = 0, lw_ = 0, t_air_ = 0, q_air_ = 0, snow_rate_ = 0, rain_rate_ = 0;
+  double ocean_flux_ = 0, sss_ = 34.0;
+  double new_radius_ = 0, new_eta_ = 0.9069;
+  bool rho_from_imports_ = false;
+
+  // per cell
+  std::vector<double> sst_, frazil_, removal_heat_c_;
+  // per element forcing for the kernel
+  std::vector<double> sw_e_, lw_e_, ta_e_, qa_e_, wind_e_, rho_e_, snow_e_, rain_e_, tw_e_,
+      sw_water_e_, stress_e_, qocn_e_, sens_e_, lat_e_;
+  ElementFluxes fluxes_;
+  StepBudget budget_;
+};
+
+}  // namespace floes
