@@ -409,7 +409,8 @@ Packing hexagonal_packing(const Domain& domain, const HexagonalParams& params,
   const FillBox b = fill_box(domain, placement);
   Admission admit(domain, b, placement, r);
   const double dy = std::sqrt(3.0) * r;
-  // Rows: closed -> first centre r from the side; periodic -> an even number of rows.
+  // Rows: closed -> as many as fit, the block centred between the sides; periodic -> an
+  // even number of rows from the side.
   long nrows;
   double y_first;
   if (b.py) {
@@ -417,23 +418,31 @@ Packing hexagonal_packing(const Domain& domain, const HexagonalParams& params,
     if (nrows % 2 == 1) --nrows;
     y_first = b.y0 + 0.5 * dy;
   } else {
-    nrows = b.ly() >= 2 * r ? static_cast<long>(std::floor((b.ly() - 2 * r) / dy + kLatticeSlack)) + 1 : 0;
-    y_first = b.y0 + r;
+    nrows = b.ly() >= 2 * r
+                ? static_cast<long>(std::floor((b.ly() - 2 * r) / dy + kLatticeSlack)) + 1
+                : 0;
+    const double height = nrows > 0 ? 2 * r + static_cast<double>(nrows - 1) * dy : 0.0;
+    y_first = b.y0 + r + std::max(0.0, 0.5 * (b.ly() - height));
+  }
+  // Columns of the unshifted (even) and shifted (odd) rows; closed -> centred.
+  const auto columns = [&](double shift) -> long {
+    if (b.px) return static_cast<long>(std::floor(b.lx() / (2 * r) + kLatticeSlack));
+    const double avail = b.lx() - 2 * r - shift;
+    return avail >= 0 ? static_cast<long>(std::floor(avail / (2 * r) + kLatticeSlack)) + 1 : 0;
+  };
+  const long ncol_even = columns(0.0), ncol_odd = nrows > 1 ? columns(r) : 0;
+  double x_origin = b.x0 + 0.5 * r;  // periodic: from the side
+  if (!b.px) {
+    const double width = std::max(2 * r * static_cast<double>(ncol_even),
+                                  ncol_odd > 0 ? r + 2 * r * static_cast<double>(ncol_odd) : 0.0);
+    x_origin = b.x0 + r + std::max(0.0, 0.5 * (b.lx() - width));
   }
   Packing out;
   for (long row = 0; row < nrows; ++row) {
     const double yc = y_first + static_cast<double>(row) * dy;
-    const double shift = (row % 2 == 1) ? r : 0.0;
-    long ncol;
-    double x_first;
-    if (b.px) {
-      ncol = static_cast<long>(std::floor(b.lx() / (2 * r) + kLatticeSlack));
-      x_first = b.x0 + 0.5 * r + shift;
-    } else {
-      const double avail = b.lx() - 2 * r - shift;
-      ncol = avail >= 0 ? static_cast<long>(std::floor(avail / (2 * r) + kLatticeSlack)) + 1 : 0;
-      x_first = b.x0 + r + shift;
-    }
+    const bool odd = row % 2 == 1;
+    const long ncol = odd ? ncol_odd : ncol_even;
+    const double x_first = x_origin + (odd ? r : 0.0);
     for (long col = 0; col < ncol; ++col) {
       double xc = x_first + 2.0 * r * static_cast<double>(col);
       double yy = yc;

@@ -69,7 +69,8 @@ class Rng {
 
 /// Hexagonal (triangular-lattice) packing of equal discs of radius r: rows a distance
 /// sqrt(3) r apart, centres 2 r apart along a row, every other row shifted by r; the discs
-/// touch their six neighbours. Along a closed side the first centre is r from the side.
+/// touch their six neighbours. Along a closed direction as many rows / columns as fit are
+/// laid, the block centred between the sides (the outermost discs are at least r inside).
 /// Along a periodic side the lattice is laid from the side with spacing 2 r (and an even
 /// number of rows along y); it wraps seamlessly when the period is a multiple of 2 r (x) or
 /// of 2 sqrt(3) r (y), and otherwise leaves a gap narrower than one spacing at the seam.

@@ -3,6 +3,7 @@
 // existing elements; elements built from a packing carry the cell areas.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -67,6 +68,10 @@ TEST(HexagonalPacking, TouchingNeighboursAndCount) {
     EXPECT_GE(p.y[k] - r, -1e-12);
     EXPECT_LE(p.y[k] + r, 10 + 1e-12);
   }
+  // The block is centred between closed sides: equal margins.
+  const auto [ymin_it, ymax_it] = std::minmax_element(p.y.begin(), p.y.end());
+  EXPECT_NEAR(*ymin_it - r, 10 - *ymax_it - r, 1e-12);
+  EXPECT_NEAR(*ymin_it - r, 0.5 * (10 - 1 - 10 * std::sqrt(3.0) * r), 1e-12);
   Domain per{0, 20, 0, 8 * std::sqrt(3.0) * r, true, true};
   const Packing q = hexagonal_packing(per, {r});
   EXPECT_EQ(q.size(), 20u * 8u);
