@@ -4,6 +4,7 @@
 // every other touching pair of the PairList, ridging after the position update, and bond
 // failure (partial and full) checked at both ends of the intact span every sub-step.
 #include <cstdint>
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -37,10 +38,13 @@ struct HopkinsParams {
   double mu = 0.5;       // Coulomb friction of unbonded contacts, 1
   double c_r = 2.6e4;    // ridging strength per unit thickness, N m-2
   double zeta_c = 0.2;   // damping ratio of unbonded contacts, 1
-  bool ridging = true;   // false: unbonded contacts stay elastic (no plastic overlap)
+  bool ridging = true;   // false: unbonded contacts stay elastic (no cap, no plastic overlap)
 
   double shear_modulus() const { return E / (2.0 * (1.0 + nu)); }  // Pa
-  HopkinsContactParams contact_params() const { return {E, shear_modulus(), c_r, mu, zeta_c}; }
+  /// Kernel parameters; without ridging the contact is purely elastic (no P_r cap).
+  HopkinsContactParams contact_params() const {
+    return {E, shear_modulus(), ridging ? c_r : std::numeric_limits<double>::infinity(), mu, zeta_c};
+  }
 };
 
 class HopkinsContact final : public ContactModel {
