@@ -44,11 +44,15 @@ IdPairs listed_pairs(const ElementStore& e, const PairList& p, const Domain& d, 
   IdPairs out;
   EXPECT_EQ(p.has_shifts(), d.periodic_x || d.periodic_y);
   EXPECT_LE(p.shifted_begin, p.size());
-  if (!p.has_shifts()) EXPECT_EQ(p.shifted_begin, p.size());
+  if (!p.has_shifts()) {
+    EXPECT_EQ(p.shifted_begin, p.size());
+  }
   for (std::size_t k = 0; k < p.size(); ++k) {
     const std::uint32_t i = p.i[k], j = p.j[k];
     EXPECT_LT(e.id[i], e.id[j]);                        // canonical orientation
-    if (k > 0 && k != p.shifted_begin) EXPECT_LE(p.i[k - 1], i);  // each part sorted by i
+    if (k > 0 && k != p.shifted_begin) {
+      EXPECT_LE(p.i[k - 1], i);  // each part sorted by i
+    }
     EXPECT_FALSE(e.is_fixed(i) && e.is_fixed(j));
     const double sx = p.has_shifts() ? p.shift_x[k] : 0.0;
     const double sy = p.has_shifts() ? p.shift_y[k] : 0.0;
