@@ -138,9 +138,10 @@ ElementFileData parse_element_file(const std::string& text, const std::string& s
       continue;
     }
     if (f.size() != ncols) {
-      throw InputError(where + "expected " + std::to_string(ncols) + " fields (as in the header "
-                       "on line " + std::to_string(header_line) + "), found " +
-                       std::to_string(f.size()));
+      throw InputError(where + "expected " + std::to_string(ncols) +
+                       " fields (as in the header "
+                       "on line " +
+                       std::to_string(header_line) + "), found " + std::to_string(f.size()));
     }
     double v[kColumnCount] = {};
     ElementKind kind = ElementKind::Mobile;
@@ -267,7 +268,8 @@ LammpsData read_lammps_data(const std::string& path) {
     }
     if (section == "Atoms") {
       if (f.size() != 7 && f.size() != 10) {
-        throw InputError(where(ln) + "an atom_style sphere line has 7 fields (id type diameter "
+        throw InputError(where(ln) +
+                         "an atom_style sphere line has 7 fields (id type diameter "
                          "density x y z) or 10 (with image flags), found " +
                          std::to_string(f.size()));
       }
@@ -275,8 +277,8 @@ LammpsData read_lammps_data(const std::string& path) {
       std::int64_t type = 0;
       double z = 0;
       if (!parse_int(f[0], a.id) || !parse_int(f[1], type) || !parse_double(f[2], a.diameter) ||
-          !parse_double(f[3], a.density) || !parse_double(f[4], a.x) ||
-          !parse_double(f[5], a.y) || !parse_double(f[6], z)) {
+          !parse_double(f[3], a.density) || !parse_double(f[4], a.x) || !parse_double(f[5], a.y) ||
+          !parse_double(f[6], z)) {
         throw InputError(where(ln) + "cannot read the atom line '" + raw + "'");
       }
       if (!(a.diameter > 0)) {
@@ -287,8 +289,10 @@ LammpsData read_lammps_data(const std::string& path) {
       atoms.push_back(a);
     } else if (section == "Velocities") {
       if (f.size() != 7) {
-        throw InputError(where(ln) + "a sphere Velocities line has 7 fields (id vx vy vz wx wy "
-                         "wz), found " + std::to_string(f.size()));
+        throw InputError(where(ln) +
+                         "a sphere Velocities line has 7 fields (id vx vy vz wx wy "
+                         "wz), found " +
+                         std::to_string(f.size()));
       }
       std::int64_t id;
       double v[6];

@@ -11,8 +11,8 @@ namespace floes {
 
 /// Contents of an element file: discs plus the optional columns that were present.
 struct ElementFileData {
-  Packing discs;          // x, y (m), r (m)
-  ElementColumns columns; // thickness always filled; others empty when the column is absent
+  Packing discs;           // x, y (m), r (m)
+  ElementColumns columns;  // thickness always filled; others empty when the column is absent
 };
 
 /// Read an element file: '#' starts a comment, blank lines are skipped, the first other line
@@ -28,12 +28,12 @@ ElementFileData parse_element_file(const std::string& text, const std::string& s
 
 /// Atoms of a LAMMPS data file (as written by write_data for atom_style sphere).
 struct LammpsData {
-  Packing discs;                   // x, y, r = diameter / 2 (LAMMPS units)
-  std::vector<std::int64_t> id;    // atom ids
-  std::vector<int> type;           // atom types
-  std::vector<double> density;     // as in the file
-  std::vector<double> vx, vy;      // from the Velocities section (zeros if absent)
-  std::vector<double> omega;       // z angular velocity from Velocities (zeros if absent)
+  Packing discs;                 // x, y, r = diameter / 2 (LAMMPS units)
+  std::vector<std::int64_t> id;  // atom ids
+  std::vector<int> type;         // atom types
+  std::vector<double> density;   // as in the file
+  std::vector<double> vx, vy;    // from the Velocities section (zeros if absent)
+  std::vector<double> omega;     // z angular velocity from Velocities (zeros if absent)
   double xlo = 0, xhi = 0, ylo = 0, yhi = 0, zlo = 0, zhi = 0;  // box
 };
 

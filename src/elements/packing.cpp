@@ -34,7 +34,9 @@ std::uint64_t splitmix64(std::uint64_t& state) {
   return z ^ (z >> 31);
 }
 
-std::uint64_t rotl(std::uint64_t v, int k) { return (v << k) | (v >> (64 - k)); }
+std::uint64_t rotl(std::uint64_t v, int k) {
+  return (v << k) | (v >> (64 - k));
+}
 
 /// The box to fill and which of its directions wrap.
 struct FillBox {
@@ -104,12 +106,8 @@ class CellList {
     return static_cast<std::size_t>(j) * nx_ + i;
   }
 
-  double dx(double d) const {
-    return b_.px ? d - b_.lx() * std::nearbyint(d / b_.lx()) : d;
-  }
-  double dy(double d) const {
-    return b_.py ? d - b_.ly() * std::nearbyint(d / b_.ly()) : d;
-  }
+  double dx(double d) const { return b_.px ? d - b_.lx() * std::nearbyint(d / b_.lx()) : d; }
+  double dy(double d) const { return b_.py ? d - b_.ly() * std::nearbyint(d / b_.ly()) : d; }
 
   /// The distinct cells around (and including) cell c.
   int neighbours(std::size_t c, std::size_t out[9]) const {
@@ -315,8 +313,8 @@ class Admission {
   /// Bin the land rectangles (clipped to the domain), each into every bin within rmax.
   void build_land(double rmax) {
     for (const Rect& q : p_.land) {
-      const Rect c{std::max(q.xmin, d_.xmin), std::min(q.xmax, d_.xmax),
-                   std::max(q.ymin, d_.ymin), std::min(q.ymax, d_.ymax)};
+      const Rect c{std::max(q.xmin, d_.xmin), std::min(q.xmax, d_.xmax), std::max(q.ymin, d_.ymin),
+                   std::min(q.ymax, d_.ymax)};
       if (c.xmin < c.xmax && c.ymin < c.ymax) land_.push_back(c);
     }
     if (land_.empty()) return;
@@ -460,8 +458,8 @@ Packing random_packing(const Domain& domain, const RandomPackingParams& p,
                        const Placement& placement, PackingStats* stats_out) {
   if (!(p.radius_min > 0) || !(p.radius_max >= p.radius_min) || !std::isfinite(p.radius_max)) {
     throw InputError("random packing: need 0 < radius_min <= radius_max, got radius_min = " +
-                     std::to_string(p.radius_min) + " m, radius_max = " +
-                     std::to_string(p.radius_max) + " m");
+                     std::to_string(p.radius_min) +
+                     " m, radius_max = " + std::to_string(p.radius_max) + " m");
   }
   if (!(p.area_fraction > 0 && p.area_fraction < 0.9)) {
     throw InputError("random packing: area_fraction " + std::to_string(p.area_fraction) +
@@ -567,9 +565,9 @@ Packing random_packing(const Domain& domain, const RandomPackingParams& p,
     out = std::move(sorted);
   }
 
-  const double tol = p.overlap_tolerance * a;  // m
+  const double tol = p.overlap_tolerance * a;                             // m
   const double margin = std::min(kPushMargin * tol, kPushMarginMax * a);  // m
-  const double max_step = 0.5 * a;             // largest push per pair, m
+  const double max_step = 0.5 * a;  // largest push per pair, m
   std::vector<double> mx(n), my(n);
   // One Gauss–Seidel sweep: overlapping pairs are pushed apart at once (later pairs see the
   // moved centres), then each moved disc is checked against the box, land and ocean, and its
@@ -706,8 +704,8 @@ double max_overlap(const Domain& domain, const Packing& packing) {
   if (packing.size() < 2) return 0;
   double rmax = 0;
   for (double v : packing.r) rmax = std::max(rmax, v);
-  const FillBox b{domain.xmin, domain.xmax, domain.ymin, domain.ymax, domain.periodic_x,
-                  domain.periodic_y};
+  const FillBox b{domain.xmin, domain.xmax,       domain.ymin,
+                  domain.ymax, domain.periodic_x, domain.periodic_y};
   CellList cells(b, 2 * rmax);
   std::vector<double> x = packing.x, y = packing.y;
   for (std::size_t k = 0; k < x.size(); ++k) domain.wrap_position(x[k], y[k]);
@@ -779,8 +777,7 @@ void declare_packing_config(Schema& s) {
   s.add_choice("packing.kind", "hexagonal", {"hexagonal", "random", "file", "none"},
                "How the initial elements are made: hexagonal lattice of equal discs, random "
                "polydisperse packing, read from packing.file, or none");
-  s.add_double("packing.radius", 1000.0, "m", 1e-9, {},
-               "Disc radius of the hexagonal packing");
+  s.add_double("packing.radius", 1000.0, "m", 1e-9, {}, "Disc radius of the hexagonal packing");
   s.add_double("packing.radius_min", 800.0, "m", 1e-9, {},
                "Smallest disc radius of the random packing");
   s.add_double("packing.radius_max", 1200.0, "m", 1e-9, {},
@@ -865,7 +862,8 @@ InitialElements build_initial_elements(const Config& config, const Domain& domai
     discs = random_packing(domain, rp, place, &res.packing);
   } else {  // file
     std::string path = config.get_string("packing.file");
-    if (path.empty()) config.fail("packing.file", "must name an element file when packing.kind is file");
+    if (path.empty())
+      config.fail("packing.file", "must name an element file when packing.kind is file");
     std::filesystem::path fp(path);
     if (fp.is_relative()) {
       const std::filesystem::path src(config.source());

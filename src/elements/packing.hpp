@@ -86,24 +86,24 @@ Packing hexagonal_packing(const Domain& domain, const HexagonalParams& params,
 /// one clear of those placed); then overlaps are removed by Gauss–Seidel sweeps: each
 /// overlapping pair is pushed apart along its centre line by its overlap (plus a small
 /// gap), the smaller disc moving more (weights r_j^2 / (r_i^2 + r_j^2)); moves that would
-/// leave the ocean are halved, then refused. Stops when every overlap is below overlap_tolerance * radius_min;
-/// after max_iterations, discs still overlapping beyond it are removed (and counted).
+/// leave the ocean are halved, then refused. Stops when every overlap is below overlap_tolerance *
+/// radius_min; after max_iterations, discs still overlapping beyond it are removed (and counted).
 /// Deterministic: the same seed gives the same packing bit for bit.
 struct RandomPackingParams {
-  double radius_min = 0;           // m
-  double radius_max = 0;           // m
+  double radius_min = 0;  // m
+  double radius_max = 0;  // m
   std::uint64_t seed = 1;
-  double area_fraction = 0.7;      // target sum(pi r^2) / box area, 1 (dense random ~0.84)
-  double overlap_tolerance = 1e-3; // largest overlap kept, as a fraction of radius_min, 1
+  double area_fraction = 0.7;       // target sum(pi r^2) / box area, 1 (dense random ~0.84)
+  double overlap_tolerance = 1e-3;  // largest overlap kept, as a fraction of radius_min, 1
   int max_iterations = 3000;
 };
 struct PackingStats {
-  std::size_t drawn = 0;       // discs drawn
-  std::size_t rejected = 0;    // draws refused (land, existing elements)
-  std::size_t removed = 0;     // discs removed because an overlap stayed above tolerance
-  int iterations = 0;          // relaxation sweeps made
-  double max_overlap = 0;      // largest overlap left, as a fraction of radius_min, 1
-  double area_fraction = 0;    // sum(pi r^2) / box area, 1
+  std::size_t drawn = 0;     // discs drawn
+  std::size_t rejected = 0;  // draws refused (land, existing elements)
+  std::size_t removed = 0;   // discs removed because an overlap stayed above tolerance
+  int iterations = 0;        // relaxation sweeps made
+  double max_overlap = 0;    // largest overlap left, as a fraction of radius_min, 1
+  double area_fraction = 0;  // sum(pi r^2) / box area, 1
 };
 Packing random_packing(const Domain& domain, const RandomPackingParams& params,
                        const Placement& placement = {}, PackingStats* stats = nullptr);

@@ -124,8 +124,8 @@ class LandIndex {
       if (!(q.xmin <= q.xmax) || !(q.ymin <= q.ymax) || !std::isfinite(q.xmin) ||
           !std::isfinite(q.xmax) || !std::isfinite(q.ymin) || !std::isfinite(q.ymax)) {
         std::ostringstream s;
-        s << "land rectangle " << k << " [" << q.xmin << ", " << q.xmax << "] x [" << q.ymin
-          << ", " << q.ymax << "] is malformed (need xmin <= xmax, ymin <= ymax, finite)";
+        s << "land rectangle " << k << " [" << q.xmin << ", " << q.xmax << "] x [" << q.ymin << ", "
+          << q.ymax << "] is malformed (need xmin <= xmax, ymin <= ymax, finite)";
         input_error(s.str());
       }
       Rect c{std::max(q.xmin, d.xmin), std::min(q.xmax, d.xmax), std::max(q.ymin, d.ymin),
@@ -166,8 +166,7 @@ class LandIndex {
   const std::vector<Rect>& rects() const { return rects_; }
 
   /// Bins overlapped by [x0,x1] x [y0,y1] (inside the domain frame).
-  void range(double x0, double x1, double y0, double y1, int& i0, int& i1, int& j0,
-             int& j1) const {
+  void range(double x0, double x1, double y0, double y1, int& i0, int& i1, int& j0, int& j1) const {
     i0 = clampi(static_cast<int>(std::floor((x0 - d_.xmin) / hx_)), nx_);
     i1 = clampi(static_cast<int>(std::floor((x1 - d_.xmin) / hx_)), nx_);
     j0 = clampi(static_cast<int>(std::floor((y0 - d_.ymin) / hy_)), ny_);
@@ -451,8 +450,7 @@ PowerDiagram power_diagram(const Domain& domain, const std::vector<double>& x,
               continue;
             }
             if (rhs >= 0 && rhs * rhs >= big_r2 * uu) continue;  // cuts nothing
-            if (clip_half_plane(poly, work, ux, uy, rhs, static_cast<int>(slots.size()),
-                                svals)) {
+            if (clip_half_plane(poly, work, ux, uy, rhs, static_cast<int>(slots.size()), svals)) {
               slots.push_back({mj});
               std::swap(poly, work);
               if (poly.size() < 3) {
@@ -468,15 +466,13 @@ PowerDiagram power_diagram(const Domain& domain, const std::vector<double>& x,
       // Every disc not yet seen is at least D away; its radical line is then at least
       // t = D/2 + (r_i^2 - r_max^2) / (2 D) from the centre (t grows with distance).
       const double inf = kInf;
-      const double left = (!domain.periodic_x && cx - ring <= 0)
-                              ? inf
-                              : xi - (domain.xmin + (cx - ring) * hx);
+      const double left =
+          (!domain.periodic_x && cx - ring <= 0) ? inf : xi - (domain.xmin + (cx - ring) * hx);
       const double right = (!domain.periodic_x && cx + ring >= nbx - 1)
                                ? inf
                                : domain.xmin + (cx + ring + 1) * hx - xi;
-      const double down = (!domain.periodic_y && cy - ring <= 0)
-                              ? inf
-                              : yi - (domain.ymin + (cy - ring) * hy);
+      const double down =
+          (!domain.periodic_y && cy - ring <= 0) ? inf : yi - (domain.ymin + (cy - ring) * hy);
       const double up = (!domain.periodic_y && cy + ring >= nby - 1)
                             ? inf
                             : domain.ymin + (cy + ring + 1) * hy - yi;
@@ -501,13 +497,12 @@ PowerDiagram power_diagram(const Domain& domain, const std::vector<double>& x,
         by0 = std::min(by0, poly.y[k]);
         by1 = std::max(by1, poly.y[k]);
       }
-      land_index.for_each_near(xi + bx0, xi + bx1, yi + by0, yi + by1,
-                               [&](const Rect& q, double shx, double shy) {
-                                 const Rect local{q.xmin + shx - xi, q.xmax + shx - xi,
-                                                  q.ymin + shy - yi, q.ymax + shy - yi};
-                                 ocean -= convex_polygon_rect_area(poly.x.data(), poly.y.data(),
-                                                                   nv, local);
-                               });
+      land_index.for_each_near(
+          xi + bx0, xi + bx1, yi + by0, yi + by1, [&](const Rect& q, double shx, double shy) {
+            const Rect local{q.xmin + shx - xi, q.xmax + shx - xi, q.ymin + shy - yi,
+                             q.ymax + shy - yi};
+            ocean -= convex_polygon_rect_area(poly.x.data(), poly.y.data(), nv, local);
+          });
     }
     out.ocean_area[i] = ocean;
 
@@ -546,7 +541,8 @@ PowerDiagram power_diagram(const Domain& domain, const std::vector<double>& x,
   out.edges.resize(w);
 
   if (options.keep_polygons) {
-    for (std::size_t k = 0; k < n; ++k) out.vertex_offset[k + 1] = out.vertex_offset[k] + cell_vx[k].size();
+    for (std::size_t k = 0; k < n; ++k)
+      out.vertex_offset[k + 1] = out.vertex_offset[k] + cell_vx[k].size();
     out.vx.reserve(out.vertex_offset[n]);
     out.vy.reserve(out.vertex_offset[n]);
     for (std::size_t k = 0; k < n; ++k) {

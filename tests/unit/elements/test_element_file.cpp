@@ -112,7 +112,8 @@ TEST(ElementFile, BuildsElementsThroughConfig) {
   std::remove(path.c_str());
 
   // An element outside the closed domain: the error names the file and the element.
-  const std::string out = write_temp("floes_elements_out.csv", "x y r thickness\n10 10 1 1\n40 10 1 1\n");
+  const std::string out =
+      write_temp("floes_elements_out.csv", "x y r thickness\n10 10 1 1\n40 10 1 1\n");
   cfg.set_override("packing.file=" + out);
   ElementStore store2;
   try {

@@ -143,7 +143,8 @@ TEST(PowerDiagram, RandomDiscsMatchAllPairsReference) {
     const std::vector<double> ref = brute_force_areas(d, p);
     int empty = 0;
     for (std::size_t k = 0; k < p.size(); ++k) {
-      EXPECT_NEAR(pd.area[k], ref[k], 1e-11 * d.area() / p.size()) << "mode " << mode << " cell " << k;
+      EXPECT_NEAR(pd.area[k], ref[k], 1e-11 * d.area() / p.size())
+          << "mode " << mode << " cell " << k;
       if (pd.area[k] == 0) ++empty;
     }
     EXPECT_NEAR(sum(pd.area), d.area(), 1e-10 * d.area()) << "mode " << mode;
@@ -152,7 +153,9 @@ TEST(PowerDiagram, RandomDiscsMatchAllPairsReference) {
 }
 
 TEST(PowerDiagram, RandomPackingTilesDomainWithAndWithoutLand) {
-  const std::vector<Rect> land = {{10, 20, 10, 14}, {20, 23.5, 10, 30}, {-4, 1, 0, 3},
+  const std::vector<Rect> land = {{10, 20, 10, 14},
+                                  {20, 23.5, 10, 30},
+                                  {-4, 1, 0, 3},
                                   {55, 70, 50, 70}};  // last one partly outside the domain
   for (int mode = 0; mode < 4; ++mode) {
     Domain d{-4, 60, 0, 60, (mode & 1) != 0, (mode & 2) != 0};
