@@ -773,6 +773,38 @@ InitialElements add_elements(ElementStore& store, const Packing& packing,
   return res;
 }
 
+std::vector<BondEdge> gap_pairs(const Domain& domain, const ElementStore& store, std::size_t first,
+                                double gap_tolerance) {
+  std::vector<BondEdge> out;
+  if (first >= store.size()) return out;
+  if (!(gap_tolerance >= 0)) {
+    throw std::invalid_argument("gap_pairs: gap_tolerance must not be negative");
+  }
+  const std::size_t n = store.size() - first;
+  std::vector<double> x(n), y(n);
+  double rmax = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    x[k] = store.x[first + k];
+    y[k] = store.y[first + k];
+    domain.wrap_position(x[k], y[k]);
+    rmax = std::max(rmax, store.radius[first + k]);
+  }
+  const FillBox b{domain.xmin, domain.xmax,       domain.ymin,
+                  domain.ymax, domain.periodic_x, domain.periodic_y};
+  CellList cells(b, 2 * rmax + gap_tolerance);
+  cells.build(x, y);
+  cells.for_each_pair(x, y, [&](std::size_t i, std::size_t j, double ddx, double ddy) {
+    const double ri = store.radius[first + i], rj = store.radius[first + j];
+    const double reach = ri + rj + gap_tolerance;
+    if (ddx * ddx + ddy * ddy > reach * reach) return;
+    out.push_back({first + i, first + j, 2 * std::min(ri, rj)});
+  });
+  std::sort(out.begin(), out.end(), [](const BondEdge& p, const BondEdge& q) {
+    return p.i != q.i ? p.i < q.i : p.j < q.j;
+  });
+  return out;
+}
+
 void declare_packing_config(Schema& s) {
   s.add_choice("packing.kind", "hexagonal", {"hexagonal", "random", "file", "none"},
                "How the initial elements are made: hexagonal lattice of equal discs, random "

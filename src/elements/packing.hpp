@@ -152,6 +152,13 @@ InitialElements add_elements(ElementStore& store, const Packing& packing,
                              const PowerDiagram& diagram, const IceState& ice,
                              const ElementColumns& columns = {});
 
+/// Pairs of store elements first..size()-1 whose gap |x_j - x_i| - r_i - r_j is at most
+/// gap_tolerance (m; overlapping pairs included), with L = 2 min(r_i, r_j): the bond rule
+/// PHYSICS §4 gives for random packings. Store indices, i < j, sorted; minimum image along
+/// periodic directions.
+std::vector<BondEdge> gap_pairs(const Domain& domain, const ElementStore& store, std::size_t first,
+                                double gap_tolerance);
+
 // ---- configuration -----------------------------------------------------------------------
 
 /// Keys packing.* (kind, radius, radius_min, radius_max, seed, area_fraction,

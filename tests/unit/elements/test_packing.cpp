@@ -274,3 +274,21 @@ TEST(Elements, BuiltFromConfigFillOceanExactly) {
     EXPECT_GT(e.length, 0.0);
   }
 }
+
+TEST(Elements, GapPairsOfAHexagonalLatticeAreItsSixNeighbours) {
+  const double r = 2.0;
+  Domain d{0, 20 * 2 * r, 0, 6 * std::sqrt(3.0) * r, true, true};
+  const Packing p = hexagonal_packing(d, {r});
+  const PowerDiagram pd = power_diagram(d, p.x, p.y, p.r);
+  ElementStore store;
+  const InitialElements res = add_elements(store, p, pd, {});
+  const std::vector<BondEdge> pairs = gap_pairs(d, store, 0, 1e-6 * r);
+  ASSERT_EQ(pairs.size(), res.edges.size());  // touching pairs = power-diagram neighbours
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    EXPECT_EQ(pairs[k].i, res.edges[k].i);
+    EXPECT_EQ(pairs[k].j, res.edges[k].j);
+    EXPECT_EQ(pairs[k].length, 2 * r);
+  }
+  EXPECT_EQ(gap_pairs(d, store, 0, 0.5 * r).size(), 3 * p.size());  // next shell at 2 sqrt3 r
+  EXPECT_EQ(gap_pairs(d, store, 0, 1.5 * r).size(), 6 * p.size());
+}
