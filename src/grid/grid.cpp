@@ -266,8 +266,8 @@ Grid Grid::from_config(const Config& c) {
   if (!file.empty()) {
     g = from_netcdf(file, proj);
     if (c.get_string("grid.land") != "none")
-      c.fail("grid.land", "the grid file '" + file +
-                              "' gives the land mask; remove grid.land or grid.file");
+      c.fail("grid.land",
+             "the grid file '" + file + "' gives the land mask; remove grid.land or grid.file");
     return g;
   }
   g = uniform(static_cast<int>(c.get_int("grid.nx")), static_cast<int>(c.get_int("grid.ny")),
@@ -292,8 +292,9 @@ Grid Grid::from_config(const Config& c) {
     g.set_mask(make_channel_mask(g, cy, w));
   }
   if (g.ocean_cell_count() == 0)
-    c.fail("grid.land", "the land mask leaves no ocean cell; enlarge grid.basin.radius or "
-                        "grid.channel.width");
+    c.fail("grid.land",
+           "the land mask leaves no ocean cell; enlarge grid.basin.radius or "
+           "grid.channel.width");
   return g;
 }
 

@@ -80,8 +80,8 @@ class Grid {
   std::size_t size() const { return static_cast<std::size_t>(nx_) * ny_; }
   std::size_t index(int i, int j) const { return static_cast<std::size_t>(j) * nx_ + i; }
 
-  const std::vector<double>& x_edges() const { return xe_; }  // nx+1, m
-  const std::vector<double>& y_edges() const { return ye_; }  // ny+1, m
+  const std::vector<double>& x_edges() const { return xe_; }      // nx+1, m
+  const std::vector<double>& y_edges() const { return ye_; }      // ny+1, m
   double xc(int i) const { return 0.5 * (xe_[i] + xe_[i + 1]); }  // cell centre x, m
   double yc(int j) const { return 0.5 * (ye_[j] + ye_[j + 1]); }  // cell centre y, m
   double dx(int i) const { return xe_[i + 1] - xe_[i]; }

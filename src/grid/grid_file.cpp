@@ -48,10 +48,12 @@ std::vector<double> read_doubles(int ncid, int varid, const std::string& path,
   const auto shape = var_shape(ncid, varid);
   if (shape != expect) {
     std::string got, want;
-    for (auto s : shape) got += (got.empty() ? std::string() : std::string(", ")) + std::to_string(s);
-    for (auto s : expect) want += (want.empty() ? std::string() : std::string(", ")) + std::to_string(s);
-    throw InputError(path + ": variable '" + name + "' has shape (" + got + "), expected (" +
-                     want + ")");
+    for (auto s : shape)
+      got += (got.empty() ? std::string() : std::string(", ")) + std::to_string(s);
+    for (auto s : expect)
+      want += (want.empty() ? std::string() : std::string(", ")) + std::to_string(s);
+    throw InputError(path + ": variable '" + name + "' has shape (" + got + "), expected (" + want +
+                     ")");
   }
   std::size_t n = 1;
   for (auto s : shape) n *= s;
@@ -138,26 +140,28 @@ Grid Grid::from_netcdf(const std::string& path, const ProjectionParams& proj) {
   } else {
     const int vlat = find_var(ncid, "lat"), vlon = find_var(ncid, "lon");
     if (vlat < 0 || vlon < 0)
-      throw InputError(path + ": the grid file needs 1D 'x' and 'y' (projected metres) or 2D "
+      throw InputError(path +
+                       ": the grid file needs 1D 'x' and 'y' (projected metres) or 2D "
                        "'lat' and 'lon' (degrees) cell-centre variables");
     if (proj.kind == Projection::Plane)
-      throw InputError(path + ": a lat/lon grid file needs grid.projection = "
+      throw InputError(path +
+                       ": a lat/lon grid file needs grid.projection = "
                        "north_polar_stereographic or south_polar_stereographic");
     const auto shape = var_shape(ncid, vlat);
-    if (shape.size() != 2)
-      throw InputError(path + ": variable 'lat' must be 2D (y, x)");
+    if (shape.size() != 2) throw InputError(path + ": variable 'lat' must be 2D (y, x)");
     ny = shape[0];
     nx = shape[1];
     if (nx < 2 || ny < 2) throw InputError(path + ": a lat/lon grid needs at least 2x2 cells");
     const auto lat = read_doubles(ncid, vlat, path, "lat", {ny, nx});
     const auto lon = read_doubles(ncid, vlon, path, "lon", {ny, nx});
     std::vector<double> px(nx * ny), py(nx * ny);
-    for (std::size_t c = 0; c < nx * ny; ++c) geographic_to_plane(proj, lat[c], lon[c], px[c], py[c]);
+    for (std::size_t c = 0; c < nx * ny; ++c)
+      geographic_to_plane(proj, lat[c], lon[c], px[c], py[c]);
     std::vector<double> xc(nx), yc(ny);
     for (std::size_t i = 0; i < nx; ++i) xc[i] = px[i];
     for (std::size_t j = 0; j < ny; ++j) yc[j] = py[j * nx];
-    const double tol = 1e-6 * std::max(std::abs(xc.back() - xc.front()),
-                                       std::abs(yc.back() - yc.front()));
+    const double tol =
+        1e-6 * std::max(std::abs(xc.back() - xc.front()), std::abs(yc.back() - yc.front()));
     for (std::size_t j = 0; j < ny; ++j)
       for (std::size_t i = 0; i < nx; ++i)
         if (std::abs(px[j * nx + i] - xc[i]) > tol || std::abs(py[j * nx + i] - yc[j]) > tol)
@@ -199,8 +203,8 @@ Grid Grid::from_netcdf(const std::string& path, const ProjectionParams& proj) {
     const double k = u.empty() ? 1.0 : unit_conversion(u, "m2", path + ": '" + aname + "'").scale;
     for (std::size_t c = 0; c < a.size(); ++c)
       if (std::abs(k * a[c] - g.cell_area(c)) > 1e-6 * g.cell_area(c))
-        throw InputError(path + ": variable '" + aname + "' at cell " + std::to_string(c) +
-                         " is " + std::to_string(k * a[c]) +
+        throw InputError(path + ": variable '" + aname + "' at cell " + std::to_string(c) + " is " +
+                         std::to_string(k * a[c]) +
                          " m2 but the cell bounds give a plane area of " +
                          std::to_string(g.cell_area(c)) +
                          " m2; floes works in the projected plane: drop the variable or give "
@@ -218,8 +222,7 @@ void Grid::write_netcdf(const std::string& path) const {
     nc::check(nc_def_dim(ncid, "y", ny_, &dy_), tmp, "defining dimension y");
     nc::check(nc_def_dim(ncid, "bnds", 2, &db), tmp, "defining dimension bnds");
     int vx, vy, vxb, vyb, vlat, vlon, vm, va;
-    int d1x[1] = {dx_}, d1y[1] = {dy_}, dxb[2] = {dx_, db}, dyb[2] = {dy_, db},
-        d2[2] = {dy_, dx_};
+    int d1x[1] = {dx_}, d1y[1] = {dy_}, dxb[2] = {dx_, db}, dyb[2] = {dy_, db}, d2[2] = {dy_, dx_};
     nc::check(nc_def_var(ncid, "x", NC_DOUBLE, 1, d1x, &vx), tmp, "defining x");
     nc::check(nc_def_var(ncid, "y", NC_DOUBLE, 1, d1y, &vy), tmp, "defining y");
     nc::check(nc_def_var(ncid, "x_bnds", NC_DOUBLE, 2, dxb, &vxb), tmp, "defining x_bnds");

@@ -15,8 +15,7 @@ namespace floes::nc {
 
 /// Throw InputError "<path>: <what>: <netCDF message>" when status is not NC_NOERR.
 inline void check(int status, const std::string& path, const std::string& what) {
-  if (status != NC_NOERR)
-    throw InputError(path + ": " + what + ": " + nc_strerror(status));
+  if (status != NC_NOERR) throw InputError(path + ": " + what + ": " + nc_strerror(status));
 }
 
 inline void put_text(int ncid, int varid, const std::string& name, const std::string& value,
@@ -44,7 +43,9 @@ inline std::string get_text(int ncid, int varid, const std::string& name) {
 
 /// Temporary name used while a file is written: "<path>.tmp". An interrupted run leaves only
 /// this name behind, never a file under the final name.
-inline std::string temporary_name(const std::string& path) { return path + ".tmp"; }
+inline std::string temporary_name(const std::string& path) {
+  return path + ".tmp";
+}
 
 /// Rename the finished temporary file onto its final name (atomic on one file system).
 inline void commit_file(const std::string& path) {

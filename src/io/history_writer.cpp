@@ -37,8 +37,8 @@ std::string now_utc() {
 std::string cell_methods(const VariableMeta& v, bool snapshot) {
   const std::string tm = snapshot ? "time: point" : "time: mean";
   if (v.scalar) return "area: sum " + tm;
-  if (v.over_ice) return snapshot ? "area: mean where sea_ice time: point"
-                                  : "area: time: mean where sea_ice";
+  if (v.over_ice)
+    return snapshot ? "area: mean where sea_ice time: point" : "area: time: mean where sea_ice";
   return "area: mean where sea " + tm;
 }
 
@@ -70,7 +70,9 @@ void put_common_globals(int ncid, const OutputMetadata& m, const std::string& pa
   nc::put_text(ncid, NC_GLOBAL, "config", m.config_text.empty() ? "(none)" : m.config_text, path);
 }
 
-std::string time_units(const DateTime& ref) { return "seconds since " + format_datetime(ref); }
+std::string time_units(const DateTime& ref) {
+  return "seconds since " + format_datetime(ref);
+}
 
 }  // namespace
 
@@ -78,7 +80,8 @@ std::string time_units(const DateTime& ref) { return "seconds since " + format_d
 
 const std::vector<VariableMeta>& history_catalogue() {
   static const std::vector<VariableMeta> cat = {
-      {"siconc", "sea_ice_area_fraction", "Sea-Ice Area Percentage (Ocean Grid)", "%", false, false},
+      {"siconc", "sea_ice_area_fraction", "Sea-Ice Area Percentage (Ocean Grid)", "%", false,
+       false},
       {"sithick", "sea_ice_thickness", "Sea-Ice Thickness", "m", true, false},
       {"sivol", "sea_ice_thickness", "Sea-Ice Volume per Area", "m", false, false},
       {"simass", "sea_ice_amount", "Sea-Ice Mass per Area", "kg m-2", false, false},
@@ -103,8 +106,8 @@ const std::vector<VariableMeta>& history_catalogue() {
       {"sidmassgrowthbot", "tendency_of_sea_ice_amount_due_to_congelation_ice_accumulation",
        "Sea-Ice Mass Change Through Basal Growth", "kg m-2 s-1", false, false},
       {"sidmassgrowthwat", "tendency_of_sea_ice_amount_due_to_frazil_ice_accumulation_in_leads",
-       "Sea-Ice Mass Change Through Growth in Supercooled Open Water (Frazil)", "kg m-2 s-1",
-       false, false},
+       "Sea-Ice Mass Change Through Growth in Supercooled Open Water (Frazil)", "kg m-2 s-1", false,
+       false},
       {"sidmassmelttop", "tendency_of_sea_ice_amount_due_to_surface_melting",
        "Sea-Ice Mass Change Through Surface Melting", "kg m-2 s-1", false, false},
       {"sidmassmeltbot", "tendency_of_sea_ice_amount_due_to_basal_melting",
@@ -382,9 +385,9 @@ void HistoryWriter::add_step(const GriddedFields& step) {
     cur_start_ = t0;
     cur_end_ = (std::floor(t0 / p_.interval + 1e-9) + 1.0) * p_.interval;
   } else if (t0 < cur_start_ - tol) {
-    throw Error("history output: steps must advance in time (step starting at t = " +
-                std::to_string(t0) + " s is before the open interval at " +
-                std::to_string(cur_start_) + " s)");
+    throw Error(
+        "history output: steps must advance in time (step starting at t = " + std::to_string(t0) +
+        " s is before the open interval at " + std::to_string(cur_start_) + " s)");
   }
   while (true) {
     const double seg_end = std::min(t1, cur_end_);
@@ -536,9 +539,8 @@ void HistoryWriter::open_file(const std::string& path) {
   nc::put_text(id, NC_GLOBAL, "grid_projection", projection_name(pr.kind), tmp);
   if (!polar) {
     std::ostringstream s;
-    s << "lat/lon of the model plane by a local tangent-plane mapping about "
-      << pr.ref_lat_deg << " N, " << pr.ref_lon_deg << " E at (x, y) = (" << pr.pole_x << ", "
-      << pr.pole_y << ") m";
+    s << "lat/lon of the model plane by a local tangent-plane mapping about " << pr.ref_lat_deg
+      << " N, " << pr.ref_lon_deg << " E at (x, y) = (" << pr.pole_x << ", " << pr.pole_y << ") m";
     nc::put_text(id, NC_GLOBAL, "grid_mapping_comment", s.str(), tmp);
   }
   nc::check(nc_enddef(id), tmp, "leaving define mode");
@@ -671,7 +673,8 @@ void ElementSnapshotWriter::open() {
   def("x", NC_DOUBLE, de, "m", "element centre x in the model plane", "projection_x_coordinate");
   def("y", NC_DOUBLE, de, "m", "element centre y in the model plane", "projection_y_coordinate");
   def("r", NC_DOUBLE, de, "m", "element footprint radius", "");
-  def("thickness", NC_DOUBLE, de, "m", "ice thickness (ice volume / ice area)", "sea_ice_thickness");
+  def("thickness", NC_DOUBLE, de, "m", "ice thickness (ice volume / ice area)",
+      "sea_ice_thickness");
   def("u", NC_DOUBLE, de, "m s-1", "element velocity x component", "sea_ice_x_velocity");
   def("v", NC_DOUBLE, de, "m s-1", "element velocity y component", "sea_ice_y_velocity");
   def("bond_count", NC_INT, de, "1", "number of intact bonds of the element", "");

@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "core/calendar.hpp"
 #include "elements/element_store.hpp"
 #include "grid/grid.hpp"
 #include "grid/gridded_fields.hpp"
-#include "core/calendar.hpp"
 
 namespace floes {
 
@@ -29,7 +29,7 @@ struct VariableMeta {
   std::string name;           // SIMIP short name, e.g. "siconc"
   std::string standard_name;  // CF standard name (may be empty for floes diagnostics)
   std::string long_name;
-  std::string units;          // as written (siconc "%", siarean "1e6 km2")
+  std::string units;  // as written (siconc "%", siarean "1e6 km2")
   /// Over-ice (intensive) field: cell_methods "area: time: mean where sea_ice" and the time
   /// mean is weighted by the ice fraction siconc/100 (SIMIP). Otherwise "area: mean where
   /// sea time: mean", a plain time mean.
@@ -56,9 +56,9 @@ struct HistoryParams {
   bool enabled = true;  // io.history.enabled (the writer itself ignores it)
   std::string output_dir = "output";
   std::string prefix = "floes_history";
-  double interval = 86400.0;    // s, > 0; interval ends fall on multiples since run.start
-  bool snapshot = false;        // false: time means; true: instantaneous values at interval ends
-  std::string split = "none";   // none | month | year (by the start of each record's interval)
+  double interval = 86400.0;   // s, > 0; interval ends fall on multiples since run.start
+  bool snapshot = false;       // false: time means; true: instantaneous values at interval ends
+  std::string split = "none";  // none | month | year (by the start of each record's interval)
   std::vector<std::string> fields;  // empty: every catalogue field handed in the first step
   std::vector<VariableMeta> extra_variables;  // metadata for fields outside the catalogue
   OutputMetadata meta;
@@ -141,8 +141,7 @@ class ElementSnapshotWriter {
   /// True when `time` (s since the reference date) reached the next multiple of the interval.
   bool due(double time) const;
   /// Write a snapshot when due; bond_count (one per element) may be null (written as 0).
-  void maybe_write(double time, const ElementStore& store,
-                   const std::vector<int>* bond_count);
+  void maybe_write(double time, const ElementStore& store, const std::vector<int>* bond_count);
   /// Write a snapshot now.
   void write(double time, const ElementStore& store, const std::vector<int>* bond_count);
   void finalize();

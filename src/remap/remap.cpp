@@ -77,11 +77,12 @@ void RemapWeights::build(const Grid& grid, const ElementStore& st, const RemapPa
   const auto& ye = grid.y_edges();
   // Ocean-cell overlaps of the disc (x, y, r), appended to `local` in increasing cell order.
   const auto add_overlaps = [&](double x, double y, double r) {
-    if (!(x + r > grid.xmin() && x - r < grid.xmax() && y + r > grid.ymin() &&
-          y - r < grid.ymax()))
+    if (!(x + r > grid.xmin() && x - r < grid.xmax() && y + r > grid.ymin() && y - r < grid.ymax()))
       return;
-    const int i0 = std::max(grid.find_i(x - r), 0), i1 = std::min(grid.find_i(x + r), grid.nx() - 1);
-    const int j0 = std::max(grid.find_j(y - r), 0), j1 = std::min(grid.find_j(y + r), grid.ny() - 1);
+    const int i0 = std::max(grid.find_i(x - r), 0),
+              i1 = std::min(grid.find_i(x + r), grid.nx() - 1);
+    const int j0 = std::max(grid.find_j(y - r), 0),
+              j1 = std::min(grid.find_j(y + r), grid.ny() - 1);
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i) {
         if (!grid.is_ocean(i, j)) continue;
@@ -116,7 +117,8 @@ void RemapWeights::build(const Grid& grid, const ElementStore& st, const RemapPa
     for (int a = 0; a < nsx; ++a)
       for (int b = 0; b < nsy; ++b) add_overlaps(x + sx[a], y + sy[b], r);
     if (nsx * nsy > 1) {  // images may revisit cells: sort by cell and merge
-      std::sort(local.begin(), local.end(), [](const Entry& p, const Entry& q) { return p.c < q.c; });
+      std::sort(local.begin(), local.end(),
+                [](const Entry& p, const Entry& q) { return p.c < q.c; });
       std::size_t m = 0;
       for (std::size_t k = 0; k < local.size(); ++k) {
         if (m > 0 && local[m - 1].c == local[k].c)
@@ -171,8 +173,8 @@ std::vector<double> RemapWeights::distribute_extensive(const std::vector<double>
                                                        double* left_on_grid) const {
   const std::vector<double> a = to_grid(A);
   if (Q.size() != cell_count())
-    throw Error("remap: grid totals have " + std::to_string(Q.size()) +
-                " values, the grid has " + std::to_string(cell_count()) + " cells");
+    throw Error("remap: grid totals have " + std::to_string(Q.size()) + " values, the grid has " +
+                std::to_string(cell_count()) + " cells");
   std::vector<double> per_area(Q.size(), 0.0);
   double left = 0.0;
   for (std::size_t c = 0; c < Q.size(); ++c) {

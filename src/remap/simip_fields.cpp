@@ -76,9 +76,8 @@ std::vector<double> per_cell_area(const Grid& grid, const RemapWeights& w,
   return g;
 }
 
-GriddedFields compute_simip_fields(const Grid& grid, const ElementStore& st,
-                                   const RemapWeights& w, double time, double dt,
-                                   const SimipElementInputs* inputs) {
+GriddedFields compute_simip_fields(const Grid& grid, const ElementStore& st, const RemapWeights& w,
+                                   double time, double dt, const SimipElementInputs* inputs) {
   const GridIceState s = remap_ice_state(grid, st, w);
   const std::size_t nc = grid.size();
   GriddedFields out;

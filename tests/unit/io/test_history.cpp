@@ -4,9 +4,9 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/calendar.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
-#include "core/calendar.hpp"
 #include "io/history_writer.hpp"
 
 using namespace floes;
@@ -51,7 +51,9 @@ HistoryParams params(const std::string& dir) {
 
 // Linear in time: f(t) = a_c + b t. The value handed for a step is its mean over the step,
 // f at the step midpoint, so the exact interval mean is f at the interval midpoint.
-double lin(std::size_t c, double t) { return 1.0 + 0.5 * static_cast<double>(c) + 1e-5 * t; }
+double lin(std::size_t c, double t) {
+  return 1.0 + 0.5 * static_cast<double>(c) + 1e-5 * t;
+}
 
 GriddedFields step_at(const Grid& g, double t, double dt) {
   GriddedFields s;
@@ -309,10 +311,11 @@ TEST(History, ErrorsNameFileAndKey) {
   }
   s.add_string("run.start", "2000-01-01", "start");
   s.add_choice("run.calendar", "noleap", {"standard", "noleap", "360_day"}, "calendar");
-  Config ok = Config::from_yaml(
-      s, "run:\n  start: 2001-05-01 12:00\n  calendar: 360_day\nio:\n  history:\n"
-         "    fields: siconc, sithick\n    interval: 6 hours\n",
-      "run.yaml");
+  Config ok =
+      Config::from_yaml(s,
+                        "run:\n  start: 2001-05-01 12:00\n  calendar: 360_day\nio:\n  history:\n"
+                        "    fields: siconc, sithick\n    interval: 6 hours\n",
+                        "run.yaml");
   const HistoryParams hp = history_params_from_config(ok);
   EXPECT_EQ(hp.fields.size(), 2u);
   EXPECT_DOUBLE_EQ(hp.interval, 21600.0);

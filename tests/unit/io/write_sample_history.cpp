@@ -87,7 +87,8 @@ int main(int argc, char** argv) {
       s.compressive_strength.assign(st.size(), 2.75e4);
       s.mass_rates["sidmassgrowthbot"].assign(st.size(), 0.0);
       for (std::size_t e = 0; e < st.size(); ++e)  // the volume growth above, as a mass rate
-        if (!st.is_fixed(e)) s.mass_rates["sidmassgrowthbot"][e] = 917.0 * st.ice_volume[e] * 1e-3 / 1.001 / dt;
+        if (!st.is_fixed(e))
+          s.mass_rates["sidmassgrowthbot"][e] = 917.0 * st.ice_volume[e] * 1e-3 / 1.001 / dt;
       GriddedFields f = compute_simip_fields(grid, st, w, t, dt, &s);
       element_area = f.scalars["floes_element_area"];
       writer.add_step(f);

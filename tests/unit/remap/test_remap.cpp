@@ -93,16 +93,15 @@ TEST(Overlap, ExactSpecialCases) {
   EXPECT_NEAR(disc_rect_overlap(1, 2, r, 1, 10, 2, 10), kPi * r * r / 4, 1e-12);  // quadrant
   EXPECT_NEAR(disc_rect_overlap(1, 2, r, -10, 1, -10, 10), kPi * r * r / 2, 1e-12);
   EXPECT_NEAR(disc_rect_overlap(1, 2, r, 0.5, 1.5, 1.5, 2.5), 1.0, 1e-12);  // inside
-  EXPECT_EQ(disc_rect_overlap(1, 2, r, 5, 6, 2, 3), 0.0);                    // outside
+  EXPECT_EQ(disc_rect_overlap(1, 2, r, 5, 6, 2, 3), 0.0);                   // outside
   // Circular segment beyond x = d: r^2 acos(d/r) - d sqrt(r^2 - d^2).
   const double d = 1.2;
   EXPECT_NEAR(disc_rect_overlap(0, 0, r, d, 10, -10, 10),
               r * r * std::acos(d / r) - d * std::sqrt(r * r - d * d), 1e-12);
   // Corner region beyond x = 1, y = 1.5 (four such pieces and the strips tile the disc).
-  const double parts = disc_rect_overlap(0, 0, r, -5, 1, -5, 1.5) +
-                       disc_rect_overlap(0, 0, r, 1, 5, -5, 1.5) +
-                       disc_rect_overlap(0, 0, r, -5, 1, 1.5, 5) +
-                       disc_rect_overlap(0, 0, r, 1, 5, 1.5, 5);
+  const double parts =
+      disc_rect_overlap(0, 0, r, -5, 1, -5, 1.5) + disc_rect_overlap(0, 0, r, 1, 5, -5, 1.5) +
+      disc_rect_overlap(0, 0, r, -5, 1, 1.5, 5) + disc_rect_overlap(0, 0, r, 1, 5, 1.5, 5);
   EXPECT_NEAR(parts, kPi * r * r, 1e-12);
 }
 
@@ -147,9 +146,9 @@ TEST(RemapG1, ConservationAndBounds) {
     bool land = false;
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i)
-        land = land || (!g.is_ocean(i, j) &&
-                        disc_rect_overlap(x, y, r, g.x_edges()[i], g.x_edges()[i + 1],
-                                          g.y_edges()[j], g.y_edges()[j + 1]) > 0);
+        land = land ||
+               (!g.is_ocean(i, j) && disc_rect_overlap(x, y, r, g.x_edges()[i], g.x_edges()[i + 1],
+                                                       g.y_edges()[j], g.y_edges()[j + 1]) > 0);
     straddling_land += land;
   }
   EXPECT_GT(straddling_land, 20);
@@ -220,8 +219,7 @@ TEST(RemapG1, WeightsOfStraddlingElementsMatchSampling) {
       }
     EXPECT_LT(total, 0.97 * kPi * r * r) << "element " << e << " should straddle land or edge";
     for (std::size_t c = 0; c < g.size(); ++c)
-      EXPECT_NEAR(w.weight(c, e), a[c] / total, 1e-3)
-          << "element " << e << " cell " << c;
+      EXPECT_NEAR(w.weight(c, e), a[c] / total, 1e-3) << "element " << e << " cell " << c;
   }
 }
 
@@ -335,8 +333,8 @@ TEST(CoastElements, AlongTheCoastOnly) {
   for (int j = 1; j < g.ny() - 1; ++j)
     for (int i = 1; i < g.nx() - 1; ++i) {
       if (g.is_ocean(i, j)) continue;
-      const bool coastal = g.is_ocean(i - 1, j) || g.is_ocean(i + 1, j) ||
-                           g.is_ocean(i, j - 1) || g.is_ocean(i, j + 1);
+      const bool coastal = g.is_ocean(i - 1, j) || g.is_ocean(i + 1, j) || g.is_ocean(i, j - 1) ||
+                           g.is_ocean(i, j + 1);
       if (coastal) {
         EXPECT_GT(per_cell[g.index(i, j)], 0) << i << "," << j;
       }
@@ -426,7 +424,7 @@ TEST(RemapG1, PeriodicImages) {
   GridSampler s;
   s.build(g, std::vector<double>{0.0, 99e3}, std::vector<double>{25e3, 25e3}, true, false);
   const auto v = s.sample(f);
-  EXPECT_NEAR(v[0], 2.0, 1e-12);          // halfway between x = -5 km (3) and 5 km (1)
+  EXPECT_NEAR(v[0], 2.0, 1e-12);                // halfway between x = -5 km (3) and 5 km (1)
   EXPECT_NEAR(v[1], 0.6 * 3 + 0.4 * 1, 1e-12);  // 4 km right of the last centre at 95 km
 }
 
