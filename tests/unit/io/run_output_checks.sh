@@ -6,15 +6,19 @@ set -u
 prog=$1
 src=$2
 out=sample_output
-rm -rf "$out"
-"$prog" "$out" || { echo "write_sample_history failed"; exit 1; }
+rm -rf "$out" sample_output.log
+"$prog" "$out" > sample_output.log || { cat sample_output.log; echo "write_sample_history failed"; exit 1; }
+cat sample_output.log
+# The element total as the program summed it (the elements do not move in the sample).
+element_area=$(awk '/^element_ice_area_m2/ {print $2}' sample_output.log)
 hist=$out/floes_history.nc
 elem=$out/floes_elements.nc
 [ -f "$hist" ] || { echo "missing $hist"; exit 1; }
 [ ! -e "$hist.tmp" ] || { echo "temporary file $hist.tmp left behind"; exit 1; }
 skipped=""
 if /usr/bin/python3 -c "import xarray" 2>/dev/null; then
-  /usr/bin/python3 "$src/scripts/check_output.py" "$hist" --elements "$elem" || exit 1
+  /usr/bin/python3 "$src/scripts/check_output.py" "$hist" --elements "$elem" \
+    --element-area "$element_area" || exit 1
   if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
     /usr/bin/python3 "$src/scripts/plot_fields.py" "$hist" --var siconc --out "$out" || exit 1
     [ -s "$out/floes_history_siconc.png" ] && [ -s "$out/floes_history_series.png" ] ||
