@@ -101,6 +101,9 @@ void RemapWeights::build(const Grid& grid, const ElementStore& st, const RemapPa
     w_.startVec(static_cast<std::int64_t>(k));  // column k (cells come in increasing order)
     if (st.is_fixed(e) && !params.include_fixed) continue;
     const double x = st.x[e], y = st.y[e], r = st.radius[e];
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(r) || !(r > 0.0))
+      throw InstabilityError("remap: " + where(st, e) +
+                             " has a non-finite position or a non-positive radius");
     local.clear();
     double total = 0.0;
     // The disc and, in periodic directions, its images one period away when it crosses an edge.
@@ -274,6 +277,12 @@ void GridSampler::build(const Grid& grid, const std::vector<double>& x,
   idx_.assign(4 * n, 0);
   w_.assign(4 * n, 0.0);
   for (std::size_t p = 0; p < n; ++p) {
+    if (!std::isfinite(x[p]) || !std::isfinite(y[p])) {
+      std::ostringstream s;
+      s << "remap: point " << p << " has a non-finite position (" << x[p] << ", " << y[p]
+        << ") m; the model state became unphysical";
+      throw InstabilityError(s.str());
+    }
     int i0, i1, j0, j1;
     double tx, ty;
     bracket(xc, x[p], periodic_x, grid.xmin(), grid.xmax() - grid.xmin(), i0, i1, tx);

@@ -247,6 +247,14 @@ TEST(RemapG1, UnmappedElements) {
   ASSERT_EQ(w.unmapped_ids().size(), 1u);
   EXPECT_EQ(w.unmapped_ids()[0], 42);
   EXPECT_FALSE(w.is_mapped(0));
+  // A NaN position is an instability, named, not silently dropped.
+  ElementStore bad;
+  e.x = std::nan("");
+  bad.add(e);
+  EXPECT_THROW(w.build(g, bad), InstabilityError);
+  GridSampler sampler;
+  EXPECT_THROW(sampler.build(g, bad), InstabilityError);
+  e.x = 200e3;
   // Fixed elements are not ice on the grid.
   ElementStore fixed;
   e.kind = ElementKind::Fixed;
