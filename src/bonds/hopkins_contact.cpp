@@ -103,12 +103,14 @@ BondStrength HopkinsContact::strength(std::size_t b) const {
   return {p_.sigma_t0 * f, p_.sigma_c0 * f, tan_phi_};
 }
 
-void HopkinsContact::refresh_bond_constants() {
+void HopkinsContact::refresh_bond_constants(const ElementStore& e) {
   const std::size_t nb = bonds_.size();
   kn_.resize(nb);
   ks_.resize(nb);
   sig_t_.resize(nb);
   sig_c_.resize(nb);
+  cn_.resize(nb);
+  cs_.resize(nb);
   for (std::size_t b = 0; b < nb; ++b) {
     const BondStiffness k = stiffness(b);
     const BondStrength s = strength(b);
@@ -116,6 +118,11 @@ void HopkinsContact::refresh_bond_constants() {
     ks_[b] = k.k_s;
     sig_t_[b] = s.sigma_t;
     sig_c_[b] = s.sigma_c;
+    const std::uint32_t i = bonds_.i[b], j = bonds_.j[b];
+    const bool fi = e.is_fixed(i), fj = e.is_fixed(j);
+    const double m_red = fi ? e.mass[j] : fj ? e.mass[i] : e.mass[i] * e.mass[j] / (e.mass[i] + e.mass[j]);
+    cn_[b] = 2.0 * p_.zeta_b * std::sqrt(m_red * k.k_n * bonds_.width[b]);
+    cs_[b] = 2.0 * p_.zeta_b * std::sqrt(m_red * k.k_s * bonds_.width[b]);
   }
   bond_version_ = bonds_.version();
 }
@@ -123,7 +130,7 @@ void HopkinsContact::refresh_bond_constants() {
 void HopkinsContact::on_rebuild(const ElementStore& e, const PairList& pairs) {
   bonds_.refresh_indices(e);
   bonds_.compact();
-  refresh_bond_constants();
+  refresh_bond_constants(e);
   std::unordered_map<IdPair, HopkinsContactHistory, IdPairHash> old;
   old.reserve(keys_.size());
   for (std::size_t k = 0; k < keys_.size(); ++k) {
@@ -226,11 +233,10 @@ void HopkinsContact::add_forces(ElementStore& e, const PairList& pairs, const Do
       const double rjx = cx - w.dx, rjy = cy - w.dy;  // c - x_j
       const double vrx = (e.vx[j] - e.omega[j] * rjy) - (e.vx[i] - e.omega[i] * cy);
       const double vry = (e.vy[j] + e.omega[j] * rjx) - (e.vy[i] + e.omega[i] * cx);
-      const bool fi = e.is_fixed(i), fj = e.is_fixed(j);
-      const double m_red = fi ? e.mass[j] : fj ? e.mass[i] : e.mass[i] * e.mass[j] / (e.mass[i] + e.mass[j]);
-      const double span = L * (chi2 - chi1);
-      const double cn = 2.0 * p_.zeta_b * std::sqrt(m_red * k.k_n * span);
-      const double cs = 2.0 * p_.zeta_b * std::sqrt(m_red * k.k_s * span);
+      // c = 2 zeta_b sqrt(m_red k L (chi2 - chi1)); the intact fraction enters as its root
+      const double frac = chi2 - chi1;
+      const double root = frac == 1.0 ? 1.0 : std::sqrt(frac);
+      const double cn = cn_[b] * root, cs = cs_[b] * root;
       const double vb = vrx * f.bx + vry * f.by, vm = vrx * f.mx + vry * f.my;
       const double dfx = cn * vb * f.bx + cs * vm * f.mx, dfy = cn * vb * f.by + cs * vm * f.my;
       F.fx += dfx;

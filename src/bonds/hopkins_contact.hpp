@@ -87,7 +87,7 @@ class HopkinsContact final : public ContactModel {
   const std::vector<HopkinsContactHistory>& pair_history() const { return hist_; }
 
  private:
-  void refresh_bond_constants();
+  void refresh_bond_constants(const ElementStore& e);
   void update_trig(const ElementStore& e);
   BondWorld world(const ElementStore& e, const Domain& domain, std::size_t b) const;
 
@@ -97,6 +97,9 @@ class HopkinsContact final : public ContactModel {
   BondTable bonds_;
   // derived per-bond constants (valid for bonds_.version() == bond_version_)
   std::vector<double> kn_, ks_, sig_t_, sig_c_;
+  // bond damping coefficients per unit intact fraction: c = 2 zeta_b sqrt(m_red k L), N s m-1
+  // (masses as of the last refresh: on_rebuild, or when bonds were added or removed)
+  std::vector<double> cn_, cs_;
   std::uint64_t bond_version_ = ~0ull;
   // per-pair state aligned with the PairList given to on_rebuild
   std::vector<IdPair> keys_;
