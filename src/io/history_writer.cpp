@@ -621,10 +621,74 @@ void HistoryWriter::write_record(double t0, double t1) {
   acc_->clear();
 }
 
-void HistoryWriter::finalize() {
-  if (started_ && acc_->total_w > 1e-9 * p_.interval)
+void HistoryWriter::finalize(bool write_partial) {
+  if (write_partial && started_ && acc_->total_w > 1e-9 * p_.interval)
     write_record(cur_start_, cur_start_ + acc_->total_w);
   close_file();
+}
+
+HistoryWriter::State HistoryWriter::state() const {
+  State s;
+  s.started = started_;
+  s.interval_start = cur_start_;
+  s.interval_end = cur_end_;
+  s.accumulated = acc_->total_w;
+  for (const auto& v : vars_) {
+    s.names.push_back(v.name);
+    if (v.scalar) {
+      s.sum.push_back({acc_->ssum.at(v.name)});
+      s.weight.emplace_back();
+      const auto it = acc_->slast.find(v.name);
+      s.last.push_back({it == acc_->slast.end() ? 0.0 : it->second});
+    } else {
+      s.sum.push_back(acc_->sum.at(v.name));
+      s.weight.push_back(acc_->wsum.at(v.name));
+      const auto it = acc_->last.find(v.name);
+      s.last.push_back(it == acc_->last.end() ? std::vector<double>() : it->second);
+    }
+  }
+  s.last_siconc = acc_->last_conc;
+  return s;
+}
+
+void HistoryWriter::restore(const State& s) {
+  if (started_) throw Error("history output: restore() must come before the first step");
+  if (!s.started) return;
+  const auto meta_of = [&](const std::string& name) -> const VariableMeta* {
+    for (const auto& v : p_.extra_variables)
+      if (v.name == name) return &v;
+    return find_history_variable(name);
+  };
+  if (s.sum.size() != s.names.size() || s.weight.size() != s.names.size() ||
+      s.last.size() != s.names.size())
+    throw Error("history output: restart state is inconsistent (per-variable lists differ)");
+  vars_.clear();
+  *acc_ = Accumulator();
+  for (std::size_t k = 0; k < s.names.size(); ++k) {
+    const VariableMeta* m = meta_of(s.names[k]);
+    if (!m)
+      throw Error("history output: restart state names '" + s.names[k] +
+                  "', which has no metadata");
+    vars_.push_back(*m);
+    if (m->scalar) {
+      if (s.sum[k].size() != 1) throw Error("history output: restart state of '" + m->name + "'");
+      acc_->ssum[m->name] = s.sum[k][0];
+      if (!s.last[k].empty()) acc_->slast[m->name] = s.last[k][0];
+    } else {
+      if (s.sum[k].size() != grid_.size() || s.weight[k].size() != grid_.size())
+        throw Error("history output: restart state of '" + m->name + "' has " +
+                    std::to_string(s.sum[k].size()) + " values, the grid has " +
+                    std::to_string(grid_.size()) + " cells");
+      acc_->sum[m->name] = s.sum[k];
+      acc_->wsum[m->name] = s.weight[k];
+      if (!s.last[k].empty()) acc_->last[m->name] = s.last[k];
+    }
+  }
+  acc_->last_conc = s.last_siconc;
+  acc_->total_w = s.accumulated;
+  cur_start_ = s.interval_start;
+  cur_end_ = s.interval_end;
+  started_ = true;
 }
 
 // ---- ElementSnapshotWriter --------------------------------------------------------------------

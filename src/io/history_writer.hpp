@@ -88,7 +88,25 @@ class HistoryWriter {
   /// interval end is split there: its values count on both sides in proportion.
   void add_step(const GriddedFields& step);
   /// Write the last, partial interval (its time_bnds say how long it was), close and rename.
-  void finalize();
+  /// With write_partial = false (a run that stops for a restart) the partial interval is
+  /// not written; save state() in the restart and restore() it in the next run, which then
+  /// writes that interval complete, as an uninterrupted run would.
+  void finalize(bool write_partial = true);
+
+  /// The accumulation in progress, as plain data for a restart file.
+  struct State {
+    bool started = false;
+    double interval_start = 0.0, interval_end = 0.0, accumulated = 0.0;  // s
+    std::vector<std::string> names;           // written variables, in file order
+    std::vector<std::vector<double>> sum;     // per name: sum(w q) (grid size, or 1 for scalars)
+    std::vector<std::vector<double>> weight;  // per name: sum(w) (empty for scalars)
+    std::vector<std::vector<double>> last;    // per name: the latest step's values
+    std::vector<double> last_siconc;          // latest siconc (%), for snapshots
+  };
+  State state() const;
+  /// Continue from a saved State (before the first add_step). Throws floes::Error when it
+  /// does not fit this grid or names a variable without metadata.
+  void restore(const State& state);
 
   /// Final paths of the files completed so far.
   const std::vector<std::string>& files_written() const { return written_; }

@@ -276,6 +276,57 @@ TEST(History, NoLeapCalendarSplit) {
   nc_close(ncid);
 }
 
+TEST(History, RestartMidIntervalIsBitForBit) {
+  // 3 days in one run vs 1.25 days, saved state, and the rest in a second writer: the
+  // records of the second file continue the first exactly (bit for bit).
+  const Grid g = small_grid();
+  const double dt = 10800.0;  // 3 h
+  const auto read = [&](const std::string& path, const char* name) {
+    int ncid, dimt;
+    size_t nt;
+    EXPECT_EQ(nc_open(path.c_str(), NC_NOWRITE, &ncid), NC_NOERR) << path;
+    nc_inq_dimid(ncid, "time", &dimt);
+    nc_inq_dimlen(ncid, dimt, &nt);
+    std::vector<float> f(nt * g.size());
+    nc_get_var_float(ncid, varid(ncid, name), f.data());
+    nc_close(ncid);
+    return f;
+  };
+  fs::remove_all("hist_restart");
+  HistoryParams pa = params("hist_restart");
+  pa.prefix = "whole";
+  {
+    HistoryWriter w(g, pa);
+    for (int k = 1; k <= 24; ++k) w.add_step(step_at(g, k * dt, dt));
+    w.finalize();
+  }
+  HistoryParams p1 = params("hist_restart");
+  p1.prefix = "part1";
+  HistoryWriter::State saved;
+  {
+    HistoryWriter w(g, p1);
+    for (int k = 1; k <= 10; ++k) w.add_step(step_at(g, k * dt, dt));
+    saved = w.state();
+    w.finalize(false);
+  }
+  HistoryParams p2 = params("hist_restart");
+  p2.prefix = "part2";
+  {
+    HistoryWriter w(g, p2);
+    w.restore(saved);
+    for (int k = 11; k <= 24; ++k) w.add_step(step_at(g, k * dt, dt));
+    w.finalize();
+  }
+  for (const char* name : {"siconc", "sithick"}) {
+    const auto whole = read("hist_restart/whole.nc", name);
+    const auto a = read("hist_restart/part1.nc", name);
+    const auto b = read("hist_restart/part2.nc", name);
+    ASSERT_EQ(a.size() + b.size(), whole.size()) << name;
+    for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k], whole[k]) << name;
+    for (std::size_t k = 0; k < b.size(); ++k) EXPECT_EQ(b[k], whole[a.size() + k]) << name;
+  }
+}
+
 TEST(History, InterruptedRunLeavesOnlyTemporaryFile) {
   const std::string dir = "hist_interrupted";
   fs::remove_all(dir);
