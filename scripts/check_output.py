@@ -7,7 +7,7 @@ usage: check_output.py HISTORY.nc [--element-area M2] [--elements ELEMENTS.nc]
 The global ice area siarean (+ siareas) in 1e6 km2 must equal
   (element ice area - area clipped by the 100 % cap) / 1e12
 where the element area is --element-area (m2) when given, else the file's
-floes_element_area series, and the clipped area is the file's floes_clipped_area (0 if absent).
+floes_element_area series (or global attribute), and the clipped area is the file's floes_clipped_area (0 if absent).
 It must also equal sum(siconc/100 * areacello) recomputed from the gridded field.
 Exit status 0 when every check passes, 1 otherwise (each failure is printed).
 """
@@ -119,6 +119,8 @@ def main():
             elem = np.full(area.shape, a.element_area)
         elif "floes_element_area" in ds:
             elem = ds["floes_element_area"].values
+        elif "floes_element_area" in attrs:  # a global attribute (m2)
+            elem = np.full(area.shape, float(attrs["floes_element_area"]))
         else:
             elem = None
             fail("no element total: pass --element-area or write floes_element_area")
