@@ -383,6 +383,13 @@ PowerDiagram power_diagram(const Domain& domain, const std::vector<double>& x,
     std::size_t m;  // sorted index of the neighbour
   };
   std::vector<Slot> slots;
+  struct Candidate {
+    double ux, uy, rhs;  // radical line p.u = rhs, relative to the centre
+    double t;            // signed distance of the line from the centre, m
+    std::size_t m;       // sorted index
+  };
+  std::vector<Candidate> cand;
+  cand.reserve(64);
   std::vector<std::vector<double>> cell_vx, cell_vy;
   if (options.keep_polygons) {
     cell_vx.resize(n);
@@ -405,6 +412,7 @@ PowerDiagram power_diagram(const Domain& domain, const std::vector<double>& x,
     poly.push(x1, y1, kBoundaryLabel);
     poly.push(x0, y1, kBoundaryLabel);
     slots.clear();
+    cand.clear();
     auto max_r2 = [&]() {
       double v = 0;
       for (std::size_t k = 0; k < poly.size(); ++k) {
@@ -450,18 +458,30 @@ PowerDiagram power_diagram(const Domain& domain, const std::vector<double>& x,
               continue;
             }
             if (rhs >= 0 && rhs * rhs >= big_r2 * uu) continue;  // cuts nothing
-            if (clip_half_plane(poly, work, ux, uy, rhs, static_cast<int>(slots.size()), svals)) {
-              slots.push_back({mj});
-              std::swap(poly, work);
-              if (poly.size() < 3) {
-                empty = true;
-                break;
-              }
-              big_r2 = max_r2();
-            }
+            cand.push_back({ux, uy, rhs, rhs / std::sqrt(uu), mj});
           }
         }
       }
+      if (empty) break;
+      if (ring == 0) continue;  // rings 0 and 1 are clipped together
+      // Clip with the nearest radical lines first: the cell shrinks fast and most farther
+      // candidates are then skipped by the cheap test.
+      std::sort(cand.begin(), cand.end(),
+                [](const Candidate& p, const Candidate& q) { return p.t < q.t; });
+      for (const Candidate& cd : cand) {
+        if (cd.rhs >= 0 && cd.rhs * cd.rhs >= big_r2 * (cd.ux * cd.ux + cd.uy * cd.uy)) continue;
+        if (clip_half_plane(poly, work, cd.ux, cd.uy, cd.rhs, static_cast<int>(slots.size()),
+                            svals)) {
+          slots.push_back({cd.m});
+          std::swap(poly, work);
+          if (poly.size() < 3) {
+            empty = true;
+            break;
+          }
+          big_r2 = max_r2();
+        }
+      }
+      cand.clear();
       if (empty) break;
       // Every disc not yet seen is at least D away; its radical line is then at least
       // t = D/2 + (r_i^2 - r_max^2) / (2 D) from the centre (t grows with distance).
