@@ -1,6 +1,8 @@
 #include "contact/hooke.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <cstdint>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -73,7 +75,7 @@ void HookeContact::on_rebuild(const ElementStore& e, const PairList& pairs) {
     xi_y_.assign(pairs.size(), 0.0);
     tracking_ = true;
   } else {
-    history_.remap(e, pairs, {&xi_x_, &xi_y_});
+    history_.remap(e, pairs, {}, {&xi_x_, &xi_y_});
   }
   update_masses(e, pairs);
 }
@@ -155,11 +157,15 @@ void hooke_range(const HookeParams& p, ElementStore& e, const PairList& pairs, s
 
 }  // namespace
 
+void HookeContact::check_aligned(const PairList& pairs) const {
+  if (!tracking_ || xi_x_.size() != pairs.size() || m_eff_.size() != pairs.size()) {
+    throw std::logic_error("HookeContact: on_rebuild was not called for this pair list");
+  }
+}
+
 void HookeContact::add_forces(ElementStore& e, const PairList& pairs, const Domain& domain,
                               double dt) {
-  if (!tracking_ || xi_x_.size() != pairs.size() || m_eff_.size() != pairs.size()) {
-    throw std::logic_error("HookeContact::add_forces: on_rebuild was not called for this list");
-  }
+  check_aligned(pairs);
   const std::size_t split = pairs.has_shifts() ? pairs.shifted_begin : pairs.size();
   hooke_range<false>(params_, e, pairs, 0, split, m_eff_.data(), xi_x_.data(), xi_y_.data(), dt);
   if (pairs.has_shifts()) {

@@ -126,6 +126,8 @@ class HookeContact : public ContactModel {
   /// Recompute the reduced mass of every listed pair from the store (call after masses or
   /// kinds change between rebuilds; on_rebuild does it).
   void update_masses(const ElementStore& elements, const PairList& pairs);
+  /// Throws std::logic_error when on_rebuild was not called for this list.
+  void check_aligned(const PairList& pairs) const;
 
   const HookeParams& params() const { return params_; }
   const std::vector<double>& spring_x() const { return xi_x_; }

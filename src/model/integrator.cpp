@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace floes {
@@ -26,10 +27,10 @@ void check(const ElementStore& e, const InverseMass& inv) {
   }
 }
 
+// Returns max |v|^2 over [first, last).
 template <bool kKick>
-double kick_drift_loop(ElementStore& e, const InverseMass& inv, const Domain& d, double dtk,
-                       double dtd) {
-  const std::size_t n = e.size();
+double kick_drift_loop(ElementStore& e, const InverseMass& inv, std::size_t first,
+                       std::size_t last, double dtk, double dtd) {
   double* __restrict x = e.x.data();
   double* __restrict y = e.y.data();
   double* __restrict vx = e.vx.data();
@@ -43,7 +44,7 @@ double kick_drift_loop(ElementStore& e, const InverseMass& inv, const Domain& d,
   const double* __restrict ii = inv.inv_inertia.data();
   const double* __restrict mob = inv.mobile.data();
   double v2max = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = first; k < last; ++k) {
     double u = vx[k], v = vy[k], w = om[k];
     if constexpr (kKick) {
       u = mob[k] * u + dtk * im[k] * fx[k];
@@ -63,9 +64,10 @@ double kick_drift_loop(ElementStore& e, const InverseMass& inv, const Domain& d,
     x[k] += dtd * u;
     y[k] += dtd * v;
     th[k] += dtd * w;
-    v2max = std::max(v2max, u * u + v * v);
+    const double s2 = u * u + v * v;
+    v2max = s2 > v2max ? s2 : v2max;
   }
-  return dtd * std::sqrt(v2max);
+  return v2max;
 }
 
 }  // namespace
@@ -97,19 +99,37 @@ void half_kick_explicit(ElementStore& e, double dt_half) {
 
 double drift(ElementStore& e, const InverseMass& inv, const Domain& d, double dt) {
   check(e, inv);
-  return kick_drift_loop<false>(e, inv, d, 0.0, dt);
+  return dt * std::sqrt(kick_drift_loop<false>(e, inv, 0, e.size(), 0.0, dt));
 }
 
 double drift(ElementStore& e, const Domain& d, double dt) {
-  InverseMass inv;
-  inv.update(e);
-  return drift(e, inv, d, dt);
+  // Mobility from the kind array (no inverse masses needed for a drift).
+  const std::size_t n = e.size();
+  double* __restrict x = e.x.data();
+  double* __restrict y = e.y.data();
+  double* __restrict th = e.theta.data();
+  const double* __restrict vx = e.vx.data();
+  const double* __restrict vy = e.vy.data();
+  const double* __restrict om = e.omega.data();
+  const std::uint8_t* __restrict kind = e.kind.data();
+  const std::uint8_t mobile = static_cast<std::uint8_t>(ElementKind::Mobile);
+  double v2max = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double m = kind[k] == mobile ? 1.0 : 0.0;
+    const double u = m * vx[k], v = m * vy[k];
+    x[k] += dt * u;
+    y[k] += dt * v;
+    th[k] += dt * m * om[k];
+    const double s2 = u * u + v * v;
+    v2max = s2 > v2max ? s2 : v2max;
+  }
+  return dt * std::sqrt(v2max);
 }
 
 double kick_drift(ElementStore& e, const InverseMass& inv, const Domain& d, double dt_kick,
                   double dt_drift) {
   check(e, inv);
-  return kick_drift_loop<true>(e, inv, d, dt_kick, dt_drift);
+  return dt_drift * std::sqrt(kick_drift_loop<true>(e, inv, 0, e.size(), dt_kick, dt_drift));
 }
 
 void wrap_positions(ElementStore& e, const Domain& d) {

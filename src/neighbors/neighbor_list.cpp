@@ -194,18 +194,10 @@ const std::vector<std::size_t>& NeighborList::build(ElementStore& e, const Domai
     }
   }
 
-  // Orient each pair by global id (i = lower id; the shift moves to the other side), then
-  // order: unshifted pairs by i, then shifted pairs by i (stable counting sort).
+  // Order: unshifted pairs by i, then shifted pairs by i (stable counting sort). Every pair
+  // has i < j (local index), so in a sweep over i an element's pairs are all done once the
+  // sweep has passed it (HookeContact::add_forces_sweep relies on this).
   const std::size_t np = pa.size();
-  for (std::size_t k = 0; k < np; ++k) {
-    if (e.id[pa[k]] > e.id[pb[k]]) {
-      std::swap(pa[k], pb[k]);
-      if (periodic) {
-        psx[k] = -psx[k];
-        psy[k] = -psy[k];
-      }
-    }
-  }
   // Bucket b = i for unshifted pairs, n + i for shifted ones.
   std::vector<std::uint32_t> count(2 * n + 1, 0);
   auto bucket = [&](std::size_t k) {

@@ -6,8 +6,10 @@
 // two elements then approach by at most skin. Fixed-fixed pairs are never listed.
 //
 // Layout of the PairList produced here:
-//  * each pair is oriented by global id: id[i[k]] < id[j[k]] (the canonical order of
-//    ARCHITECTURE "Parallelism"), the image shift is added to x_j, y_j;
+//  * each pair has i[k] < j[k] (local index); the image shift is added to x_j, y_j. Kernels
+//    must give the same pair force whichever element is i (hooke does so bit for bit), and
+//    history that is odd under i <-> j (a spring vector) is flipped by PairHistory::remap
+//    when the orientation of an id pair changes after reordering;
 //  * pairs without an image shift come first, sorted by i; then the pairs that cross a
 //    periodic side (PairList::shifted_begin), sorted by i;
 //  * at each build, positions are first wrapped into the domain along periodic directions

@@ -33,8 +33,12 @@ class PairHistory {
   /// ids, match them to the previous list's keys (sorted merge) and move every array in
   /// `arrays` (each sized to the previous list) to the new list order; values of pairs not
   /// listed before become zero. Afterwards each array has pairs.size() entries.
+  /// `odd_arrays` hold values that change sign when i and j swap (e.g. the tangential spring,
+  /// a vector from j's to i's contact point): they are negated where the pair's orientation
+  /// (which of the two ids is i) differs between the two lists.
   void remap(const ElementStore& elements, const PairList& pairs,
-             std::initializer_list<std::vector<double>*> arrays);
+             std::initializer_list<std::vector<double>*> arrays,
+             std::initializer_list<std::vector<double>*> odd_arrays = {});
 
   /// For new pair k, its index in the previous list, or -1 when it is new (valid after remap).
   const std::vector<std::int64_t>& old_index() const { return old_index_; }
@@ -45,9 +49,11 @@ class PairHistory {
 
  private:
   void compute_keys(const ElementStore& elements, const PairList& pairs,
-                    std::vector<PairKey>& keys, std::vector<std::uint32_t>& order) const;
+                    std::vector<PairKey>& keys, std::vector<std::uint32_t>& order,
+                    std::vector<char>& flipped) const;
 
   std::vector<PairKey> keys_;           // current list order
+  std::vector<char> flipped_;           // current list: id[i] > id[j]
   std::vector<std::uint32_t> sorted_;   // indices into keys_, sorted by key
   std::vector<std::int64_t> old_index_;
   std::size_t carried_ = 0;

@@ -49,7 +49,7 @@ IdPairs listed_pairs(const ElementStore& e, const PairList& p, const Domain& d, 
   }
   for (std::size_t k = 0; k < p.size(); ++k) {
     const std::uint32_t i = p.i[k], j = p.j[k];
-    EXPECT_LT(e.id[i], e.id[j]);                        // canonical orientation
+    EXPECT_LT(i, j);                                    // i < j (local index)
     if (k > 0 && k != p.shifted_begin) {
       EXPECT_LE(p.i[k - 1], i);  // each part sorted by i
     }
@@ -60,7 +60,7 @@ IdPairs listed_pairs(const ElementStore& e, const PairList& p, const Domain& d, 
     const double dx = e.x[j] + sx - e.x[i], dy = e.y[j] + sy - e.y[i];
     const double cut = e.radius[i] + e.radius[j] + skin;
     EXPECT_LT(dx * dx + dy * dy, cut * cut);            // the shift gives the listed image
-    out.emplace_back(e.id[i], e.id[j]);
+    out.emplace_back(std::min(e.id[i], e.id[j]), std::max(e.id[i], e.id[j]));
   }
   std::sort(out.begin(), out.end());
   EXPECT_TRUE(std::adjacent_find(out.begin(), out.end()) == out.end()) << "duplicate pair";
@@ -220,15 +220,17 @@ TEST(PairHistory, SurvivesRebuildAndReorder) {
     a.resize(p.size());
     b.resize(p.size());
     for (std::size_t k = 0; k < p.size(); ++k) {
-      a[k] = value(e.id[p.i[k]], e.id[p.j[k]]);
-      b[k] = -a[k];
+      const std::int64_t id_i = e.id[p.i[k]], id_j = e.id[p.j[k]];
+      a[k] = value(std::min(id_i, id_j), std::max(id_i, id_j));
+      b[k] = id_i < id_j ? a[k] : -a[k];  // odd under i <-> j, like a spring vector
     }
   };
   std::vector<double> a, b;
   fill(a, b);
   std::set<std::pair<std::int64_t, std::int64_t>> before;
   for (std::size_t k = 0; k < nl.pairs().size(); ++k) {
-    before.emplace(e.id[nl.pairs().i[k]], e.id[nl.pairs().j[k]]);
+    const std::int64_t id_i = e.id[nl.pairs().i[k]], id_j = e.id[nl.pairs().j[k]];
+    before.emplace(std::min(id_i, id_j), std::max(id_i, id_j));
   }
   // Shuffle the store, move everything, rebuild (which reorders again) and remap.
   std::vector<std::size_t> perm(e.size());
@@ -243,16 +245,18 @@ TEST(PairHistory, SurvivesRebuildAndReorder) {
     d.wrap_position(e.x[k], e.y[k]);
   }
   nl.build(e, d);
-  h.remap(e, nl.pairs(), {&a, &b});
+  h.remap(e, nl.pairs(), {&a}, {&b});
   const PairList& p = nl.pairs();
   ASSERT_EQ(a.size(), p.size());
-  std::size_t carried = 0, fresh = 0;
+  std::size_t carried = 0, fresh = 0, flips = 0;
   for (std::size_t k = 0; k < p.size(); ++k) {
-    const std::int64_t lo = e.id[p.i[k]], hi = e.id[p.j[k]];
+    const std::int64_t id_i = e.id[p.i[k]], id_j = e.id[p.j[k]];
+    const std::int64_t lo = std::min(id_i, id_j), hi = std::max(id_i, id_j);
     if (before.count({lo, hi})) {
       ASSERT_EQ(a[k], value(lo, hi));
-      ASSERT_EQ(b[k], -value(lo, hi));
+      ASSERT_EQ(b[k], id_i < id_j ? value(lo, hi) : -value(lo, hi));
       ++carried;
+      flips += id_i > id_j;
     } else {
       ASSERT_EQ(a[k], 0.0);
       ASSERT_EQ(b[k], 0.0);
@@ -262,6 +266,7 @@ TEST(PairHistory, SurvivesRebuildAndReorder) {
   EXPECT_EQ(carried, h.carried());
   EXPECT_GT(carried, 100u);
   EXPECT_GT(fresh, 100u);
+  EXPECT_GT(flips, 50u);  // reordering flipped the orientation of many carried pairs
 }
 
 }  // namespace
