@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
+#include <numeric>
 #include <random>
 
 #include "contact/hooke.hpp"
@@ -219,6 +221,51 @@ TEST(HookeContact, MatchesKernelPairByPairWithFixedPartners) {
     ASSERT_NEAR(e.fy[k], fy[k], tol);
     ASSERT_NEAR(e.torque[k], tq[k], tol);
   }
+}
+
+TEST(HookeContact, SpringSurvivesRebuildAndReorder) {
+  // Two copies of a sheared packing; one is shuffled and rebuilt (Morton reorder, orientation
+  // of many pairs flipped) between steps. Forces by id agree to round-off, and the springs
+  // are not zero.
+  Domain d{0, 20, 0, 20, true, true};
+  ElementStore a = packing(700, d, 9, 0.1);
+  NeighborList na({0.2, false}), nb({0.2, true});
+  na.build(a, d);
+  ElementStore b = a;
+  nb.build(b, d);
+  const HookeParams p = HookeParams::lammps(1e4, 5.0, 0.5);
+  HookeContact ca(p), cb(p);
+  ca.on_rebuild(a, na.pairs());
+  cb.on_rebuild(b, nb.pairs());
+  for (int s = 0; s < 5; ++s) {
+    a.clear_forces();
+    b.clear_forces();
+    ca.add_forces(a, na.pairs(), d, 1e-3);
+    cb.add_forces(b, nb.pairs(), d, 1e-3);
+  }
+  std::vector<std::size_t> perm(b.size());
+  std::iota(perm.begin(), perm.end(), std::size_t{0});
+  std::shuffle(perm.begin(), perm.end(), std::mt19937_64(1));
+  b.reorder(perm);
+  nb.build(b, d);
+  cb.on_rebuild(b, nb.pairs());
+  EXPECT_EQ(cb.history().carried(), nb.pairs().size());
+  a.clear_forces();
+  b.clear_forces();
+  ca.add_forces(a, na.pairs(), d, 1e-3);
+  cb.add_forces(b, nb.pairs(), d, 1e-3);
+  std::vector<std::size_t> where(a.size());
+  for (std::size_t k = 0; k < b.size(); ++k) where[b.id[k]] = k;
+  double tmax = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const std::size_t q = where[a.id[k]];
+    const double tol = 1e-9 * (1.0 + std::fabs(a.fx[k]) + std::fabs(a.fy[k]));
+    ASSERT_NEAR(a.fx[k], b.fx[q], tol);
+    ASSERT_NEAR(a.fy[k], b.fy[q], tol);
+    ASSERT_NEAR(a.torque[k], b.torque[q], tol);
+    tmax = std::max(tmax, std::fabs(a.torque[k]));
+  }
+  EXPECT_GT(tmax, 0.0);  // the springs carry force
 }
 
 }  // namespace
