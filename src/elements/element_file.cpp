@@ -190,6 +190,39 @@ ElementFileData read_element_file(const std::string& path) {
   return parse_element_file(read_text(path, "element file"), path);
 }
 
+void write_element_file(const std::string& path, const Packing& discs, const ElementColumns& c,
+                        double thickness) {
+  const std::size_t n = discs.size();
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot write the element file");
+  out.precision(17);
+  out << "# floes element file: x (m), y (m), r (m), thickness (m)";
+  const auto use = [n](const auto& v) { return v.size() == n && n > 0; };
+  if (use(c.snow_depth)) out << ", snow_depth (m)";
+  if (use(c.vx)) out << ", vx (m s-1)";
+  if (use(c.vy)) out << ", vy (m s-1)";
+  if (use(c.kind)) out << ", kind";
+  if (use(c.area)) out << ", area (m2)";
+  out << "\nx,y,r,thickness";
+  if (use(c.snow_depth)) out << ",snow_depth";
+  if (use(c.vx)) out << ",vx";
+  if (use(c.vy)) out << ",vy";
+  if (use(c.kind)) out << ",kind";
+  if (use(c.area)) out << ",area";
+  out << "\n";
+  for (std::size_t k = 0; k < n; ++k) {
+    out << discs.x[k] << ',' << discs.y[k] << ',' << discs.r[k] << ','
+        << (use(c.thickness) ? c.thickness[k] : thickness);
+    if (use(c.snow_depth)) out << ',' << c.snow_depth[k];
+    if (use(c.vx)) out << ',' << c.vx[k];
+    if (use(c.vy)) out << ',' << c.vy[k];
+    if (use(c.kind)) out << ',' << (c.kind[k] == ElementKind::Fixed ? "fixed" : "mobile");
+    if (use(c.area)) out << ',' << c.area[k];
+    out << '\n';
+  }
+  if (!out) throw InputError(path + ": writing the element file failed");
+}
+
 LammpsData read_lammps_data(const std::string& path) {
   const std::vector<std::string> lines = split_lines(read_text(path, "LAMMPS data file"));
   LammpsData d;

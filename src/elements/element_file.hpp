@@ -26,6 +26,13 @@ ElementFileData read_element_file(const std::string& path);
 /// The same from text; `source` names it in messages.
 ElementFileData parse_element_file(const std::string& text, const std::string& source);
 
+/// Write discs and columns as an element file that read_element_file reads back exactly
+/// (17 significant digits). Columns that are empty are left out, except thickness, which
+/// is written as `thickness` for every element when the column is empty. Throws InputError
+/// when the file cannot be written.
+void write_element_file(const std::string& path, const Packing& discs,
+                        const ElementColumns& columns, double thickness = 1.0);
+
 /// Atoms of a LAMMPS data file (as written by write_data for atom_style sphere).
 struct LammpsData {
   Packing discs;                 // x, y, r = diameter / 2 (LAMMPS units)

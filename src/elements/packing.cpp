@@ -806,9 +806,10 @@ std::vector<BondEdge> gap_pairs(const Domain& domain, const ElementStore& store,
 }
 
 void declare_packing_config(Schema& s) {
-  s.add_choice("packing.kind", "hexagonal", {"hexagonal", "random", "file", "none"},
+  s.add_choice("packing.kind", "hexagonal", {"hexagonal", "random", "file", "lammps", "none"},
                "How the initial elements are made: hexagonal lattice of equal discs, random "
-               "polydisperse packing, read from packing.file, or none");
+               "polydisperse packing, read from packing.file (element file, or LAMMPS data "
+               "file of atom_style sphere with kind lammps), or none");
   s.add_double("packing.radius", 1000.0, "m", 1e-9, {}, "Disc radius of the hexagonal packing");
   s.add_double("packing.radius_min", 800.0, "m", 1e-9, {},
                "Smallest disc radius of the random packing");
@@ -822,8 +823,9 @@ void declare_packing_config(Schema& s) {
   s.add_int("packing.max_iterations", 3000, 1, {},
             "Random packing: most overlap-removal sweeps; discs still overlapping are removed");
   s.add_string("packing.file", "",
-               "Element file (text/CSV, docs/user-guide-elements.md) for packing.kind: file; "
-               "relative to the configuration file");
+               "Element file (text/CSV, docs/user-guide-elements.md) for packing.kind: file, "
+               "or LAMMPS data file for packing.kind: lammps; relative to the configuration "
+               "file");
   s.add_bool("packing.whole_disc_in_ocean", true,
              "Place a disc only where its centre and 8 rim points are ocean (false: centre)");
   s.add_double_list("packing.box", {}, "m", {}, {},
@@ -892,10 +894,9 @@ InitialElements build_initial_elements(const Config& config, const Domain& domai
     rp.overlap_tolerance = config.get_double("packing.overlap_tolerance");
     rp.max_iterations = static_cast<int>(config.get_int("packing.max_iterations"));
     discs = random_packing(domain, rp, place, &res.packing);
-  } else {  // file
+  } else {  // file or lammps
     std::string path = config.get_string("packing.file");
-    if (path.empty())
-      config.fail("packing.file", "must name an element file when packing.kind is file");
+    if (path.empty()) config.fail("packing.file", "must name a file when packing.kind is " + kind);
     std::filesystem::path fp(path);
     if (fp.is_relative()) {
       const std::filesystem::path src(config.source());
@@ -903,9 +904,18 @@ InitialElements build_initial_elements(const Config& config, const Domain& domai
         fp = src.parent_path() / fp;
       }
     }
-    ElementFileData data = read_element_file(fp.string());
-    discs = std::move(data.discs);
-    columns = std::move(data.columns);
+    if (kind == "file") {
+      ElementFileData data = read_element_file(fp.string());
+      discs = std::move(data.discs);
+      columns = std::move(data.columns);
+    } else {
+      // LAMMPS coordinates are taken as metres; velocities come along, thickness from
+      // ice.thickness.
+      LammpsData data = read_lammps_data(fp.string());
+      discs = std::move(data.discs);
+      columns.vx = std::move(data.vx);
+      columns.vy = std::move(data.vy);
+    }
   }
   if (discs.size() == 0) {
     throw ConfigError("packing: packing.kind '" + kind +
@@ -927,9 +937,16 @@ InitialElements build_initial_elements(const Config& config, const Domain& domai
   try {
     diagram = power_diagram(domain, all.x, all.y, all.r, area_land);
   } catch (const InputError& e) {
-    if (kind != "file") throw;
-    throw InputError(config.get_string("packing.file") + " (packing.file): " + e.what() +
-                     " (element k is on data line k+1 of the file)");
+    if (kind == "file") {
+      throw InputError(config.get_string("packing.file") + " (packing.file): " + e.what() +
+                       " (element k is the k-th data line of the file, from 0)");
+    }
+    if (kind == "lammps") {
+      throw InputError(config.get_string("packing.file") + " (packing.file): " + e.what() +
+                       " (element k is the atom with the k-th smallest id, from 0; the "
+                       "domain must contain the LAMMPS box)");
+    }
+    throw;
   }
   const PackingStats stats = res.packing;
   res = add_elements(store, discs, diagram, ice, columns);

@@ -167,7 +167,7 @@ std::vector<BondEdge> gap_pairs(const Domain& domain, const ElementStore& store,
 void declare_packing_config(Schema& schema);
 
 /// The scene's initial elements: the packing of packing.kind (hexagonal | random | file |
-/// none) in `domain` outside `land`, its power diagram, the new elements appended to
+/// lammps | none) in `domain` outside `land`, its power diagram, the new elements appended to
 /// `store`, and their shared-edge list for bonds. Elements already in `store` are obstacles
 /// for placement; fixed ones (coast, on land cells) take no part in the power diagram, so
 /// the new elements' areas add up to the ocean area (of packing.box); mobile ones keep their

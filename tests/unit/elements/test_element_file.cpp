@@ -172,3 +172,51 @@ TEST(LammpsData, ReadsSphereAtomsAndVelocities) {
   }
   std::remove(bad.c_str());
 }
+
+TEST(ElementFile, WriteThenReadIsExact) {
+  Packing p;
+  p.push(1.0 / 3.0, 2.0e5 + 1e-7, 0.1234567890123456789);
+  p.push(-5.5, 6.25, 1e-3);
+  ElementColumns c;
+  c.vx = {0.1, -0.2};
+  c.kind = {ElementKind::Mobile, ElementKind::Fixed};
+  const std::string path = write_temp("floes_roundtrip.csv", "");
+  write_element_file(path, p, c, 1.75);
+  const ElementFileData d = read_element_file(path);
+  EXPECT_EQ(d.discs.x, p.x);
+  EXPECT_EQ(d.discs.y, p.y);
+  EXPECT_EQ(d.discs.r, p.r);
+  EXPECT_EQ(d.columns.thickness, (std::vector<double>{1.75, 1.75}));
+  EXPECT_EQ(d.columns.vx, c.vx);
+  EXPECT_TRUE(d.columns.vy.empty());
+  EXPECT_EQ(d.columns.kind, c.kind);
+  std::remove(path.c_str());
+}
+
+TEST(LammpsData, BuildsElementsThroughConfig) {
+  const std::string path = write_temp("floes_cfg.data",
+                                      "LAMMPS data file\n\n2 atoms\n1 atom types\n\n"
+                                      "0 4 xlo xhi\n0 2 ylo yhi\n-0.5 0.5 zlo zhi\n\n"
+                                      "Atoms # sphere\n\n"
+                                      "2 1 1.0 1.27 3.0 1.0 0 0 0 0\n"
+                                      "1 1 1.0 1.27 1.0 1.0 0 0 0 0\n\n"
+                                      "Velocities\n\n1 0.5 0 0 0 0 0\n2 0 -0.5 0 0 0 0\n");
+  Schema schema;
+  declare_packing_config(schema);
+  Config cfg(schema);
+  cfg.set_override("packing.kind=lammps");
+  cfg.set_override("packing.file=" + path);
+  cfg.set_override("ice.thickness=2");
+  Domain d{0, 4, 0, 2, true, true};
+  ElementStore store;
+  const InitialElements res = build_initial_elements(cfg, d, {}, store);
+  ASSERT_EQ(store.size(), 2u);
+  EXPECT_EQ(store.x[0], 1.0);  // atom id 1 first
+  EXPECT_EQ(store.vx[0], 0.5);
+  EXPECT_EQ(store.vy[1], -0.5);
+  EXPECT_NEAR(store.ice_area[0], 4.0, 1e-12);  // half of the 4 x 2 periodic box
+  EXPECT_NEAR(store.ice_volume[1], 8.0, 1e-12);
+  ASSERT_EQ(res.edges.size(), 1u);
+  EXPECT_NEAR(res.edges[0].length, 4.0, 1e-12);  // two edges of 2 (periodic in x), summed
+  std::remove(path.c_str());
+}
