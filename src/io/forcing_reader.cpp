@@ -302,12 +302,15 @@ struct ForcingReader::Impl {
     }
   }
 
-  const std::vector<double>& record(Variable& v, long k);
+  /// Record k of v on floes' grid, from the two-record cache or read; never evicts record
+  /// `keep` (the other record of the interpolation in progress).
+  const std::vector<double>& record(Variable& v, long k, long keep);
 };
 
-const std::vector<double>& ForcingReader::Impl::record(Variable& v, long k) {
+const std::vector<double>& ForcingReader::Impl::record(Variable& v, long k, long keep) {
   for (auto& s : v.slots)
     if (s.record == k) return s.data;
+  if (v.slots[v.next_slot].record == keep && keep >= 0) v.next_slot = 1 - v.next_slot;
   Slot& s = v.slots[v.next_slot];
   v.next_slot = 1 - v.next_slot;
   const Grid& g = *grid;
@@ -607,12 +610,12 @@ void ForcingReader::values(int var, double t, std::vector<double>& out) {
   long k0 = 0, k1 = 0;
   double w = 0;
   m.bracket(m.var_context(v), t, k0, k1, w);
-  const std::vector<double>& a = m.record(v, k0);
+  const std::vector<double>& a = m.record(v, k0, -1);
   if (w == 0.0) {
     out = a;
     return;
   }
-  const std::vector<double>& b = m.record(v, k1);
+  const std::vector<double>& b = m.record(v, k1, k0);
   out.resize(a.size());
   for (std::size_t c = 0; c < a.size(); ++c) out[c] = (1.0 - w) * a[c] + w * b[c];
 }

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -237,6 +239,12 @@ TEST(DataModels, NormalYearGenerator) {
     EXPECT_GT(umax, 0.01);
     EXPECT_LT(err, 0.02 * umax) << t / day;
   }
+  // Cost: a month of hourly coupling steps (mid-step times), reported for the record.
+  const auto w0 = std::chrono::steady_clock::now();
+  for (int h = 0; h < 30 * 24; ++h) dm.evaluate((h + 0.5) * 3600.0);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  std::printf("data models, default basin, 16 fields: %.3f ms per coupling step\n",
+              1e3 * wall / (30 * 24));
   // The year wraps smoothly: 2000-12-31 23:46 and 2001-01-01 00:14 differ by the 6-hourly
   // rate of change only.
   dm.evaluate(305.99 * day);

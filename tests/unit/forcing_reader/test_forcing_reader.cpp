@@ -75,7 +75,8 @@ TEST(ForcingReader, LinearInTimeIsExact) {
   const int v = r.add_variable("tas", "K", 0.0);
   EXPECT_FALSE(r.regridded(v));
   std::vector<double> out;
-  for (double th : {0.0, 0.25, 1.0, 2.7, 4.999, 5.0}) {
+  // In order, then out of order (the two-record cache must not evict the record in use).
+  for (double th : {0.0, 0.25, 1.0, 2.7, 4.999, 5.0, 2.0, 4.0, 2.5, 0.5, 4.5, 1.0, 3.2}) {
     r.values(v, th * 3600.0, out);
     for (int j = 0; j < g.ny(); ++j)
       for (int i = 0; i < g.nx(); ++i)
