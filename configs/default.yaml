@@ -4,14 +4,16 @@
 # ice in 7.5 km elements. A cyclone (Mehlmann et al. 2021 box-test wind, peak ~11 m/s at
 # 100 km from its centre) crosses the basin diagonally over a clockwise gyre current.
 # Coast elements line the land; the ice converges, shears along the coast and opens leads
-# behind the storm. Four days, hourly coupling, 6-hourly mean history output.
+# behind the storm. The atmosphere is the Semtner/Fletcher early-March climatology over a
+# slab mixed layer at the freezing point: the ice grows, and open water freezes into
+# frazil that becomes new elements. Four days, hourly coupling, 6-hourly mean history.
 run:
   name: "default: basin with an island under a moving cyclone"
   start: 2000-03-01
   calendar: noleap
   duration: 4 day
   coupling_interval: 1 hour
-  output_dir: output/default
+
 
 grid:                      # 50 x 50 cells of 20 km; plane projection labelled at 75 N
   nx: 50
@@ -53,13 +55,28 @@ forcing:
     kind: gyre
     gyre_speed: 0.05 m/s
 
+thermo:
+  model: zero_layer
+  atmosphere: semtner_fletcher
+  ocean: slab
+  ocean_temperature: 271.314 K   # the freezing point of 34 psu water
+  slab_ocean:
+    mixed_layer_depth: 20 m
+  h_min_new: 0.3 m              # new elements from frazil: 0.3 m thick, 7.5 km radius
+  new_element_radius: 7.5 km
+
 dynamics:
   coriolis: grid_latitude
   cfl: 0.15
 
+io:
+  output_dir: output/default
+  history:
+    interval: 6 hour
+
 contact:
   model: hooke
   hooke:
-    kn: 1e8 N/m
+    kn: 5e7 N/m
     damping_ratio: 0.5
     mu: 0.5

@@ -23,7 +23,6 @@ Schema build_schema() {
   s.add_double("run.duration", 5 * 86400.0, "s", 0.0, {}, "simulated time, e.g. '5 day'");
   s.add_double("run.coupling_interval", 3600.0, "s", 1e-9, {},
                "coupling interval: the thermodynamic step; dynamics sub-steps inside it");
-  s.add_string("run.output_dir", "output", "directory for output files (--out overrides)");
   Model::declare_config(s);
   declare_output_config(s);
   return s;
@@ -63,7 +62,7 @@ int run_scene(const Config& cfg, const RunOptions& opt) {
     cfg.fail("run.duration", "must be a whole number of run.coupling_interval (" +
                                  std::to_string(dt) + " s)");
   }
-  const std::string out_dir = opt.out_dir.empty() ? cfg.get_string("run.output_dir") : opt.out_dir;
+  const std::string out_dir = opt.out_dir.empty() ? cfg.get_string("io.output_dir") : opt.out_dir;
 
   const auto t_setup = Clock::now();
   Model model(cfg);

@@ -1,4 +1,4 @@
-# Explicit velocity-Verlet pieces (kick, drift, fused kick-drift).
+# Explicit velocity-Verlet pieces (kick, drift, kick-drift).
 floes_add_module(integrator
   SOURCES integrator.cpp
   DEPS floes_elements floes_core)

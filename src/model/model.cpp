@@ -192,7 +192,7 @@ void Model::sample_forcing() {
   for (std::size_t i = 0; i < n; ++i) mobile_[i] = elements_.is_fixed(i) ? 0 : 1;
   std::vector<double> dhdx, dhdy;
   if (coupled_) {
-    sampler_.build(grid_, elements_);
+    sampler_.build(grid_, elements_, domain_.periodic_x, domain_.periodic_y);
     uw_ = sampler_.sample(import_field("So_u"));
     vw_ = sampler_.sample(import_field("So_v"));
     fext_x_ = sampler_.sample(import_field("Sa_u"));
@@ -282,7 +282,10 @@ void Model::accumulate_ocean_stress(double weight) {
 }
 
 void Model::remap_and_export() {
-  weights_.build(grid_, elements_);
+  RemapParams rp;
+  rp.periodic_x = domain_.periodic_x;
+  rp.periodic_y = domain_.periodic_y;
+  weights_.build(grid_, elements_, rp);
   grid_ice_ = remap_ice_state(grid_, elements_, weights_);
   const std::size_t nc = grid_.size(), n = elements_.size();
   // Over-ice means of element quantities: Σ_e w_ec A_e q_e / a_c.

@@ -11,6 +11,7 @@
 #include "contact/contact_model.hpp"
 #include "contact/walls.hpp"
 #include "core/config.hpp"
+#include "core/state_bundle.hpp"
 #include "core/domain.hpp"
 #include "elements/element_store.hpp"
 #include "forcing/external_forces.hpp"
@@ -58,6 +59,12 @@ class Model {
   const Domain& domain() const { return domain_; }
   const ModelStats& stats() const { return stats_; }
   const std::vector<Stage>& last_stages() const { return stages_; }
+
+  /// The whole prognostic state (elements, pair histories, bonds, thermodynamic and slab-ocean
+  /// state, walls, clock, counters) for an exact restart; restore_state() continues
+  /// bit-for-bit. Implemented in model_state.cpp.
+  void save_state(StateBundle& state) const;
+  void restore_state(const StateBundle& state);
 
   /// Stable sub-step estimate (PHYSICS §2): C_dt min sqrt(m_red / k) over the active pair
   /// stiffness, capped by dynamics.max_substep.
