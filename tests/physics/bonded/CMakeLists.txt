@@ -1,6 +1,6 @@
 # VERIFICATION D3-D9 and the bonded-lattice energy test.
 set(_inc ${CMAKE_CURRENT_SOURCE_DIR})
-foreach(t d3_hertz d4_bonded_pair d5_cantilever d6_lattice d7_tension d8_biaxial d9_ridging energy)
+foreach(t d3_hertz d4_bonded_pair d5_cantilever d6_lattice d7_tension d8_biaxial d9_ridging bonded_energy)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.cpp)
     add_floes_test(test_${t} SOURCES test_${t}.cpp DEPS floes_bonds LABELS physics TIMEOUT 120
                    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
