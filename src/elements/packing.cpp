@@ -621,10 +621,12 @@ Packing random_packing(const Domain& domain, const RandomPackingParams& p,
     for (std::size_t k = 0; k < n; ++k) {
       if (mx[k] == 0 && my[k] == 0) continue;
       const double ox = out.x[k] - mx[k], oy = out.y[k] - my[k];  // before the sweep
-      double ddx = mx[k], ddy = my[k];
+      // The whole move; else slide along x or y only (land is made of axis-aligned
+      // rectangles, so this slides a disc along a coast); else half or a quarter of it.
+      static constexpr double kTries[5][2] = {{1, 1}, {1, 0}, {0, 1}, {0.5, 0.5}, {0.25, 0.25}};
       bool placed = false;
-      for (int attempt = 0; attempt < 2 && !placed; ++attempt) {
-        double px = ox + ddx, py = oy + ddy;
+      for (int attempt = 0; attempt < 5 && !placed; ++attempt) {
+        double px = ox + kTries[attempt][0] * mx[k], py = oy + kTries[attempt][1] * my[k];
         admit.clamp_box(px, py, out.r[k]);
         admit.wrap(px, py);
         if (admit.in_ocean(px, py, out.r[k])) {
@@ -632,8 +634,6 @@ Packing random_packing(const Domain& domain, const RandomPackingParams& p,
           out.y[k] = py;
           placed = true;
         }
-        ddx *= 0.5;
-        ddy *= 0.5;
       }
       if (!placed) {
         out.x[k] = ox;

@@ -188,6 +188,8 @@ TEST(RandomPacking, AvoidsLandAndExistingElements) {
   PackingStats st;
   const Packing p = random_packing(d, rp, place, &st);
   ASSERT_GT(p.size(), 300u);
+  EXPECT_EQ(st.removed, 0u);  // discs pressed against land slide along it
+  EXPECT_LT(st.iterations, 500);
   const double tol = rp.overlap_tolerance * rp.radius_min;
   EXPECT_LE(brute_max_overlap(d, p), tol);
   for (std::size_t k = 0; k < p.size(); ++k) {
@@ -291,4 +293,38 @@ TEST(Elements, GapPairsOfAHexagonalLatticeAreItsSixNeighbours) {
   }
   EXPECT_EQ(gap_pairs(d, store, 0, 0.5 * r).size(), 3 * p.size());  // next shell at 2 sqrt3 r
   EXPECT_EQ(gap_pairs(d, store, 0, 1.5 * r).size(), 6 * p.size());
+}
+
+TEST(RandomPacking, FillsARoundBasinWithAnIslandWithoutRemovals) {
+  // The default scene's land: a basin of radius 470 km with an island, on 20 km cells.
+  std::vector<double> xe(51), ye(51);
+  for (int i = 0; i <= 50; ++i) xe[i] = ye[i] = i * 20e3;
+  std::vector<std::uint8_t> mask(2500);
+  for (int j = 0; j < 50; ++j) {
+    for (int i = 0; i < 50; ++i) {
+      const double x = (i + 0.5) * 20e3 - 500e3, y = (j + 0.5) * 20e3 - 500e3;
+      mask[j * 50 + i] = std::hypot(x, y) < 470e3 && std::hypot(x - 140e3, y - 60e3) > 70e3;
+    }
+  }
+  const std::vector<Rect> land = land_rects_from_mask(xe, ye, mask);
+  Domain d{0, 1000e3, 0, 1000e3, false, false};
+  Placement place;
+  place.land = land;
+  RandomPackingParams rp;
+  rp.radius_min = 5e3;
+  rp.radius_max = 10e3;
+  PackingStats st;
+  const Packing p = random_packing(d, rp, place, &st);
+  EXPECT_EQ(st.removed, 0u);
+  EXPECT_LT(st.iterations, 500);
+  EXPECT_LE(brute_max_overlap(d, p), rp.overlap_tolerance * rp.radius_min);
+  const double ocean = d.area() - land_area(d, land);
+  double disc_area = 0;
+  for (double r : p.r) disc_area += M_PI * r * r;
+  EXPECT_GT(disc_area / ocean, 0.6);  // target 0.7 of the ocean less the discs refused at
+                                      // the coast
+  const PowerDiagram pd = power_diagram(d, p.x, p.y, p.r, land);
+  double a = 0;
+  for (double v : pd.ocean_area) a += v;
+  EXPECT_NEAR(a, ocean, 1e-10 * ocean);
 }
