@@ -85,8 +85,9 @@ Packing hexagonal_packing(const Domain& domain, const HexagonalParams& params,
 /// then random sequential addition, largest first (each disc tries 30 more positions for
 /// one clear of those placed); then overlaps are removed by Gauss–Seidel sweeps: each
 /// overlapping pair is pushed apart along its centre line by its overlap (plus a small
-/// gap), the smaller disc moving more (weights r_j^2 / (r_i^2 + r_j^2)); moves that would
-/// leave the ocean are halved, then refused. Stops when every overlap is below overlap_tolerance *
+/// gap), the smaller disc moving more (weights r_j^2 / (r_i^2 + r_j^2)); a move that would
+/// leave the ocean is tried along x only and y only (sliding along a coast), halved and
+/// quartered, then refused. Stops when every overlap is below overlap_tolerance *
 /// radius_min; after max_iterations, discs still overlapping beyond it are removed (and counted).
 /// Deterministic: the same seed gives the same packing bit for bit.
 struct RandomPackingParams {
