@@ -26,15 +26,37 @@ using floes::test::TestVar;
 
 namespace {
 
+// The model's keys, the data models' and the run keys the scenes use (as the driver's
+// build_schema declares them).
 const Schema& schema() {
-  static Schema s = [] {
+  static Schema schema_ = [] {
     Schema s;
     Model::declare_config(s);
     if (!s.find("forcing.files.atmosphere.file")) DataModels::declare_config(s);
     if (!s.find("run.duration")) s.add_double("run.duration", 86400.0, "s", 0.0, {}, "run length");
+    if (!s.find("run.name")) s.add_string("run.name", "", "title");
+    if (!s.find("run.start")) s.add_string("run.start", "2000-01-01", "start date");
+    if (!s.find("run.calendar"))
+      s.add_choice("run.calendar", "noleap", {"standard", "noleap", "360_day"}, "calendar");
+    if (!s.find("run.coupling_interval"))
+      s.add_double("run.coupling_interval", 3600.0, "s", 1e-9, {}, "coupling interval");
+    if (!s.find("run.output_dir")) s.add_string("run.output_dir", "output", "output folder");
     return s;
   }();
-  return s;
+  return schema_;
+}
+
+// forcing/make_normal_year.py into the test folder; false when python3 lacks xarray.
+bool make_normal_year(const std::string& out) {
+  if (std::system("/usr/bin/python3 -c 'import xarray, numpy' > /dev/null 2>&1") != 0) return false;
+  static bool done = false;
+  if (!done) {
+    const std::string cmd = "/usr/bin/python3 " FLOES_SOURCE_DIR "/forcing/make_normal_year.py --out " +
+                            out + " > /dev/null";
+    if (std::system(cmd.c_str()) != 0) throw std::runtime_error("failed: " + cmd);
+    done = true;
+  }
+  return true;
 }
 
 Config config(const std::string& yaml) { return Config::from_yaml(schema(), yaml, "test.yaml"); }
@@ -186,12 +208,9 @@ TEST(DataModels, SetImportsFillsTheModelsImportFields) {
 }
 
 TEST(DataModels, NormalYearGenerator) {
-  if (std::system("/usr/bin/python3 -c 'import xarray, numpy' > /dev/null 2>&1") != 0)
-    GTEST_SKIP() << "/usr/bin/python3 lacks xarray or numpy: forcing/make_normal_year.py not run";
   const std::string out = dir() + "normal_year";
-  const std::string cmd = "/usr/bin/python3 " FLOES_SOURCE_DIR "/forcing/make_normal_year.py --out " + out +
-                          " > /dev/null";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  if (!make_normal_year(out))
+    GTEST_SKIP() << "/usr/bin/python3 lacks xarray or numpy: forcing/make_normal_year.py not run";
   // The default basin grid (configs/default.yaml).
   const std::string grid_yaml =
       "grid: {nx: 50, ny: 50, dx: 20 km, dy: 20 km, projection: plane, reference_latitude: 75,\n"
@@ -251,4 +270,26 @@ TEST(DataModels, NormalYearGenerator) {
   const std::vector<double> before = dm.field("Sa_tbot");
   dm.evaluate(306.01 * day);
   for (std::size_t k = 0; k < g.size(); ++k) EXPECT_NEAR(dm.field("Sa_tbot")[k], before[k], 1.0);
+}
+
+TEST(DataModels, NormalYearScene) {
+  // forcing/normal_year.yaml, its files pointed at the generated set: the model runs two
+  // hourly coupling steps on the imports the data models set.
+  const std::string out = dir() + "normal_year";
+  if (!make_normal_year(out))
+    GTEST_SKIP() << "/usr/bin/python3 lacks xarray or numpy: forcing/make_normal_year.py not run";
+  Config c = Config::from_file(schema(), FLOES_SOURCE_DIR "/forcing/normal_year.yaml");
+  c.set_override("forcing.files.atmosphere.file=" + out + "/normal_year_atmosphere.nc");
+  c.set_override("forcing.files.ocean.file=" + out + "/normal_year_ocean.nc");
+  c.set_override("run.duration=2 hour");
+  Model model(c);
+  DataModels dm(c, model.grid(), parse_datetime(c.get_string("run.start")),
+                parse_calendar(c.get_string("run.calendar")));
+  const double dt = c.get_double("run.coupling_interval");
+  for (int step = 0; step < 2; ++step) {
+    dm.set_imports(model, model.time() + 0.5 * dt);
+    model.advance(dt);
+  }
+  EXPECT_DOUBLE_EQ(model.time(), 2 * dt);
+  EXPECT_GT(model.kinetic_energy(), 0.0);  // the winds and currents moved the ice
 }
