@@ -26,8 +26,8 @@ struct Role {
 const Role kAtmosphere[] = {{"uas", "Sa_u"},       {"vas", "Sa_v"},       {"tas", "Sa_tbot"},
                             {"huss", "Sa_shum"},   {"rsds", "Faxa_swdn"}, {"rlds", "Faxa_lwdn"},
                             {"prsn", "Faxa_snow"}, {"prra", "Faxa_rain"}, {"psl", "Sa_pbot"}};
-const Role kOcean[] = {{"uo", "So_u"}, {"vo", "So_v"}, {"tos", "So_t"}, {"sos", "So_s"},
-                       {"zos", ""}};
+const Role kOcean[] = {
+    {"uo", "So_u"}, {"vo", "So_v"}, {"tos", "So_t"}, {"sos", "So_s"}, {"zos", ""}};
 
 const CouplingFieldInfo& import_info(const std::string& name) {
   const CouplingFieldInfo* f = find_import_field(name);
@@ -42,8 +42,7 @@ std::string resolve(const Config& cfg, const std::string& pattern, const std::st
   std::filesystem::path fp(p);
   if (fp.is_relative()) {
     const std::filesystem::path src(cfg.source());
-    if (!cfg.source().empty() && std::filesystem::is_regular_file(src))
-      fp = src.parent_path() / fp;
+    if (!cfg.source().empty() && std::filesystem::is_regular_file(src)) fp = src.parent_path() / fp;
   }
   return fp.string();
 }
@@ -59,9 +58,9 @@ struct DataModels::Impl {
   const Grid* grid = nullptr;
   std::map<std::string, std::unique_ptr<ForcingReader>> readers;  // by path
   std::vector<Field> fields;
-  std::vector<std::string> names;                       // imports set
-  std::map<std::string, std::vector<double>> values;    // import name -> grid values
-  std::vector<double> zos;                              // m
+  std::vector<std::string> names;                     // imports set
+  std::map<std::string, std::vector<double>> values;  // import name -> grid values
+  std::vector<double> zos;                            // m
   bool has_zos = false, has_dens = false;
 
   void open_component(const Config& cfg, const std::string& comp, const Role* roles, int nroles,
@@ -118,10 +117,8 @@ struct DataModels::Impl {
         const bool s = j > 0 && g.is_ocean(i, j - 1);
         const int ie = e ? i + 1 : i, iw = w ? i - 1 : i;
         const int jn = n ? j + 1 : j, js = s ? j - 1 : j;
-        if (ie != iw)
-          sx[c] = (zos[g.index(ie, j)] - zos[g.index(iw, j)]) / (g.xc(ie) - g.xc(iw));
-        if (jn != js)
-          sy[c] = (zos[g.index(i, jn)] - zos[g.index(i, js)]) / (g.yc(jn) - g.yc(js));
+        if (ie != iw) sx[c] = (zos[g.index(ie, j)] - zos[g.index(iw, j)]) / (g.xc(ie) - g.xc(iw));
+        if (jn != js) sy[c] = (zos[g.index(i, jn)] - zos[g.index(i, js)]) / (g.yc(jn) - g.yc(js));
       }
     }
   }
@@ -197,8 +194,12 @@ DataModels::DataModels(const Config& cfg, const Grid& grid, const DateTime& star
 
 DataModels::~DataModels() = default;
 
-bool DataModels::active() const { return !impl_->readers.empty(); }
-const std::vector<std::string>& DataModels::field_names() const { return impl_->names; }
+bool DataModels::active() const {
+  return !impl_->readers.empty();
+}
+const std::vector<std::string>& DataModels::field_names() const {
+  return impl_->names;
+}
 
 void DataModels::evaluate(double t) {
   Impl& m = *impl_;
@@ -224,13 +225,11 @@ void DataModels::evaluate(double t) {
 const std::vector<double>& DataModels::field(const std::string& name) const {
   const auto it = impl_->values.find(name);
   if (it == impl_->values.end())
-    throw Error("data models: no field '" + name + "' (the configured forcing files set: " +
-                [&] {
-                  std::string s;
-                  for (const auto& n : impl_->names) s += (s.empty() ? "" : ", ") + n;
-                  return s.empty() ? std::string("none") : s;
-                }() +
-                ")");
+    throw Error("data models: no field '" + name + "' (the configured forcing files set: " + [&] {
+      std::string s;
+      for (const auto& n : impl_->names) s += (s.empty() ? "" : ", ") + n;
+      return s.empty() ? std::string("none") : s;
+    }() + ")");
   return it->second;
 }
 

@@ -100,8 +100,7 @@ std::vector<double> read_1d(int ncid, int varid, size_t n, const std::string& pa
                             const std::string& what) {
   std::vector<double> v(n);
   const int st = nc_get_var_double(ncid, varid, v.data());
-  if (st != NC_NOERR)
-    throw InputError(path + ": cannot read " + what + ": " + nc_strerror(st));
+  if (st != NC_NOERR) throw InputError(path + ": cannot read " + what + ": " + nc_strerror(st));
   return v;
 }
 
@@ -222,13 +221,11 @@ struct ForcingReader::Impl {
   std::vector<Variable> vars;
   std::vector<double> buffer;
 
-  std::string var_context(const Variable& v) const {
-    return path + ": variable '" + v.name + "'";
-  }
+  std::string var_context(const Variable& v) const { return path + ": variable '" + v.name + "'"; }
   std::string axis_text() const {
     return date_text(tu.reference, times.front(), cal) + " to " +
-           date_text(tu.reference, times.back(), cal) + " (" + calendar_name(cal) +
-           " calendar, " + std::to_string(times.size()) + " records)";
+           date_text(tu.reference, times.back(), cal) + " (" + calendar_name(cal) + " calendar, " +
+           std::to_string(times.size()) + " records)";
   }
 
   /// File time of model date d moved into year y (file calendar).
@@ -285,7 +282,8 @@ struct ForcingReader::Impl {
       return;
     }
     if (!opt.cyclic && (tc < times.front() || tc > times.back())) not_covered(who, t);
-    long k = static_cast<long>(std::upper_bound(times.begin(), times.end(), tc) - times.begin()) - 1;
+    long k =
+        static_cast<long>(std::upper_bound(times.begin(), times.end(), tc) - times.begin()) - 1;
     if (k < 0) k = 0;  // cyclic: tc >= t0 by construction
     if (k < n - 1) {
       k0 = k;
@@ -345,11 +343,12 @@ const std::vector<double>& ForcingReader::Impl::record(Variable& v, long k, long
       if (std::isnan(val)) {
         if (g.is_ocean(c)) {
           throw InputError(var_context(v) + " at " + when + " (record " + std::to_string(k) +
-                           " of '" + time_name + "'): missing value (_FillValue, missing_value "
-                           "or NaN) over the ocean cell (i, j) = (" + std::to_string(i) + ", " +
-                           std::to_string(j) + ") at lat " + fmt(g.lat()[c]) + ", lon " +
-                           fmt(g.lon()[c]) + (v.latlon ? " (from the lat/lon points around it)"
-                                                       : "") +
+                           " of '" + time_name +
+                           "'): missing value (_FillValue, missing_value "
+                           "or NaN) over the ocean cell (i, j) = (" +
+                           std::to_string(i) + ", " + std::to_string(j) + ") at lat " +
+                           fmt(g.lat()[c]) + ", lon " + fmt(g.lon()[c]) +
+                           (v.latlon ? " (from the lat/lon points around it)" : "") +
                            "; the forcing must have a value over every ocean cell of the grid "
                            "(no fill is applied)");
         }
@@ -370,8 +369,9 @@ ForcingReader::ForcingReader(const std::string& path, const Grid& grid,
   m.grid = &grid;
   m.opt = options;
   if (!std::filesystem::exists(path))
-    throw InputError(path + ": forcing file not found; check the path in the config (relative "
-                            "paths are relative to the working directory)");
+    throw InputError(path +
+                     ": forcing file not found; check the path in the config (relative "
+                     "paths are relative to the working directory)");
   int st = nc_open(path.c_str(), NC_NOWRITE, &m.ncid);
   if (st != NC_NOERR)
     throw InputError(path + ": cannot open as netCDF: " + std::string(nc_strerror(st)));
@@ -397,8 +397,9 @@ ForcingReader::ForcingReader(const std::string& path, const Grid& grid,
     }
   }
   if (time_var < 0)
-    throw InputError(path + ": no CF time axis (a coordinate variable with units '<unit> since "
-                            "<date>', e.g. time(time) with units 'days since 2000-01-01')");
+    throw InputError(path +
+                     ": no CF time axis (a coordinate variable with units '<unit> since "
+                     "<date>', e.g. time(time) with units 'days since 2000-01-01')");
   m.time_name = dim_name(m.ncid, m.time_dimid);
   const std::string ctx = path + ": variable '" + m.time_name + "'";
   m.tu = parse_cf_time_units(text_att(m.ncid, time_var, "units"), ctx);
@@ -426,11 +427,12 @@ ForcingReader::ForcingReader(const std::string& path, const Grid& grid,
   if (m.opt.cyclic) {
     DateTime next = m.first_date;
     next.year += 1;
-    if (next.day > days_in_month(next.year, next.month, m.cal)) next.day = days_in_month(next.year, next.month, m.cal);
+    if (next.day > days_in_month(next.year, next.month, m.cal))
+      next.day = days_in_month(next.year, next.month, m.cal);
     m.period = seconds_between(m.first_date, next, m.cal);
     if (m.times.back() - m.times.front() >= m.period)
-      throw InputError(ctx + ": a cyclic file holds at most one year (" +
-                       fmt(m.period / 86400.0) + " days in the " + calendar_name(m.cal) +
+      throw InputError(ctx + ": a cyclic file holds at most one year (" + fmt(m.period / 86400.0) +
+                       " days in the " + calendar_name(m.cal) +
                        " calendar) from its first record, but it covers " + m.axis_text() +
                        "; cut it to one year or set " +
                        (m.opt.cyclic_key.empty() ? std::string("cyclic") : m.opt.cyclic_key) +
@@ -472,10 +474,10 @@ int ForcingReader::add_variable(const std::string& name, const std::string& unit
     shape += (k ? ", " : "") + dim_name(m.ncid, dims[k]) + "=" +
              std::to_string(dim_len(m.ncid, dims[k]));
   shape += ")";
-  const std::string expected =
-      "; expected (" + m.time_name + ", y, x) on floes' grid with (y, x) = (" +
-      std::to_string(g.ny()) + ", " + std::to_string(g.nx()) + "), or (" + m.time_name +
-      ", lat, lon) with 1D latitude and longitude coordinates";
+  const std::string expected = "; expected (" + m.time_name +
+                               ", y, x) on floes' grid with (y, x) = (" + std::to_string(g.ny()) +
+                               ", " + std::to_string(g.nx()) + "), or (" + m.time_name +
+                               ", lat, lon) with 1D latitude and longitude coordinates";
   if (nd != 3 || dims[0] != m.time_dimid)
     throw InputError(ctx + " has the wrong dimensions " + shape + expected);
   v.src_ny = dim_len(m.ncid, dims[1]);
@@ -483,10 +485,10 @@ int ForcingReader::add_variable(const std::string& name, const std::string& unit
   const int cy = coordinate_var(m.ncid, dims[1]);
   const int cx = coordinate_var(m.ncid, dims[2]);
   const std::string ny_name = dim_name(m.ncid, dims[1]), nx_name = dim_name(m.ncid, dims[2]);
-  v.latlon = cy >= 0 && cx >= 0 && is_latitude(m.ncid, cy, ny_name) &&
-             is_longitude(m.ncid, cx, nx_name);
-  if (!v.latlon && (v.src_ny != static_cast<size_t>(g.ny()) ||
-                    v.src_nx != static_cast<size_t>(g.nx())))
+  v.latlon =
+      cy >= 0 && cx >= 0 && is_latitude(m.ncid, cy, ny_name) && is_longitude(m.ncid, cx, nx_name);
+  if (!v.latlon &&
+      (v.src_ny != static_cast<size_t>(g.ny()) || v.src_nx != static_cast<size_t>(g.nx())))
     throw InputError(ctx + " has the wrong dimensions " + shape + expected);
 
   if (v.latlon) {
@@ -545,10 +547,10 @@ int ForcingReader::add_variable(const std::string& name, const std::string& unit
       if (!ok) {
         v.outside[c] = 1;
         if (g.is_ocean(c))
-          throw InputError(ctx + ": the ocean cell (i, j) = (" + std::to_string(c % g.nx()) +
-                           ", " + std::to_string(c / g.nx()) + ") at lat " + fmt(g.lat()[c]) +
-                           ", lon " + fmt(g.lon()[c]) + " lies outside its lat/lon grid (" +
-                           v.src_extent + "); give forcing that covers the whole grid");
+          throw InputError(ctx + ": the ocean cell (i, j) = (" + std::to_string(c % g.nx()) + ", " +
+                           std::to_string(c / g.nx()) + ") at lat " + fmt(g.lat()[c]) + ", lon " +
+                           fmt(g.lon()[c]) + " lies outside its lat/lon grid (" + v.src_extent +
+                           "); give forcing that covers the whole grid");
         continue;
       }
       const std::size_t j0 = ilat[kj], j1 = ilat[kj + 1];
@@ -597,8 +599,8 @@ int ForcingReader::add_variable(const std::string& name, const std::string& unit
     v.conv.scale = to_target.scale * kRhoFreshWater * to_speed.scale;
     v.conv.offset = to_target.scale * kRhoFreshWater * to_speed.offset + to_target.offset;
   } else {
-    throw InputError(ctx + " has units '" + v.units_from + "', which do not convert to '" +
-                     units + "'; fix the units attribute or map another variable in the config");
+    throw InputError(ctx + " has units '" + v.units_from + "', which do not convert to '" + units +
+                     "'; fix the units attribute or map another variable in the config");
   }
   m.vars.push_back(std::move(v));
   return static_cast<int>(m.vars.size()) - 1;
@@ -630,10 +632,18 @@ void ForcingReader::check_coverage(double t0, double t1) const {
   }
 }
 
-double ForcingReader::file_time(double t) const { return impl_->file_time(t); }
-const std::string& ForcingReader::path() const { return impl_->path; }
-Calendar ForcingReader::file_calendar() const { return impl_->cal; }
-std::size_t ForcingReader::record_count() const { return impl_->times.size(); }
+double ForcingReader::file_time(double t) const {
+  return impl_->file_time(t);
+}
+const std::string& ForcingReader::path() const {
+  return impl_->path;
+}
+Calendar ForcingReader::file_calendar() const {
+  return impl_->cal;
+}
+std::size_t ForcingReader::record_count() const {
+  return impl_->times.size();
+}
 bool ForcingReader::regridded(int var) const {
   return impl_->vars.at(static_cast<std::size_t>(var)).latlon;
 }

@@ -46,10 +46,10 @@ struct CfTimeUnits {
 CfTimeUnits parse_cf_time_units(const std::string& units, const std::string& context);
 
 struct ForcingReaderOptions {
-  DateTime model_start;                       // the date of model time 0
+  DateTime model_start;  // the date of model time 0
   Calendar model_calendar = Calendar::NoLeap;
-  bool cyclic = false;                        // a climatology repeated every year
-  std::string cyclic_key;                     // config key named in coverage errors
+  bool cyclic = false;     // a climatology repeated every year
+  std::string cyclic_key;  // config key named in coverage errors
 };
 
 class ForcingReader {

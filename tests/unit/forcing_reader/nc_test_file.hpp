@@ -88,7 +88,8 @@ struct TestFile {
       std::vector<double> buf(static_cast<std::size_t>(ny_) * nx_);
       for (std::size_t k = 0; k < nt; ++k) {
         for (int j = 0; j < ny_; ++j)
-          for (int i = 0; i < nx_; ++i) buf[static_cast<std::size_t>(j) * nx_ + i] = vars[q].value(static_cast<int>(k), j, i);
+          for (int i = 0; i < nx_; ++i)
+            buf[static_cast<std::size_t>(j) * nx_ + i] = vars[q].value(static_cast<int>(k), j, i);
         const size_t start[3] = {k, 0, 0};
         const size_t count[3] = {1, static_cast<size_t>(ny_), static_cast<size_t>(nx_)};
         ok(nc_put_vara_double(nc, ids[q], start, count, buf.data()));

@@ -51,7 +51,8 @@ bool make_normal_year(const std::string& out) {
   if (std::system("/usr/bin/python3 -c 'import xarray, numpy' > /dev/null 2>&1") != 0) return false;
   static bool done = false;
   if (!done) {
-    const std::string cmd = "/usr/bin/python3 " FLOES_SOURCE_DIR "/forcing/make_normal_year.py --out " +
+    const std::string cmd = "/usr/bin/python3 " FLOES_SOURCE_DIR
+                            "/forcing/make_normal_year.py --out " +
                             out + " > /dev/null";
     if (std::system(cmd.c_str()) != 0) throw std::runtime_error("failed: " + cmd);
     done = true;
@@ -59,7 +60,9 @@ bool make_normal_year(const std::string& out) {
   return true;
 }
 
-Config config(const std::string& yaml) { return Config::from_yaml(schema(), yaml, "test.yaml"); }
+Config config(const std::string& yaml) {
+  return Config::from_yaml(schema(), yaml, "test.yaml");
+}
 
 std::string dir() {
   const std::string d = testing::TempDir() + "data_models/";
@@ -68,7 +71,8 @@ std::string dir() {
 }
 
 // 6 x 5 cells of 10 km, land in cell (2, 2).
-const char* kGridYaml = "grid: {nx: 6, ny: 5, dx: 10 km, dy: 10 km, pole_x: 30 km, pole_y: 25 km}\n";
+const char* kGridYaml =
+    "grid: {nx: 6, ny: 5, dx: 10 km, dy: 10 km, pole_x: 30 km, pole_y: 25 km}\n";
 
 Grid test_grid() {
   Grid g = Grid::from_config(config(kGridYaml));
@@ -104,7 +108,11 @@ TEST(DataModels, MapsVariablesConvertsUnitsAndDerivesDensityAndSlope) {
   // Ocean: one file per variable, zos = 0.1 + 2e-6 x - 1e-6 y (m), so the slope is exact.
   for (const std::string v : {"uo", "vo", "tos", "sos", "zos"}) {
     TestFile o = grid_file(g, {0, 24});
-    TestVar tv{v, v == "tos" ? "degC" : v == "sos" ? "psu" : v == "zos" ? "m" : "m s-1",
+    TestVar tv{v,
+               v == "tos"   ? "degC"
+               : v == "sos" ? "psu"
+               : v == "zos" ? "m"
+                            : "m s-1",
                [v, &g](int, int j, int i) {
                  if (v == "zos") return 0.1 + 2e-6 * g.xc(i) - 1e-6 * g.yc(j);
                  if (v == "tos") return -1.5;
@@ -120,9 +128,10 @@ TEST(DataModels, MapsVariablesConvertsUnitsAndDerivesDensityAndSlope) {
     o.vars.push_back(tv);
     o.write(dir() + "ocean_" + v + ".nc");
   }
-  const Config c = config(std::string(kGridYaml) + "run: {duration: 2 hour}\nforcing:\n  source: coupled\n  files:\n" +
-                          "    atmosphere: {file: " + dir() + "atm.nc, vars: {tas: t2m, prra: ''}}\n" +
-                          "    ocean: {file: '" + dir() + "ocean_{var}.nc'}\n");
+  const Config c = config(
+      std::string(kGridYaml) + "run: {duration: 2 hour}\nforcing:\n  source: coupled\n  files:\n" +
+      "    atmosphere: {file: " + dir() + "atm.nc, vars: {tas: t2m, prra: ''}}\n" +
+      "    ocean: {file: '" + dir() + "ocean_{var}.nc'}\n");
   DataModels dm(c, g, parse_datetime("2000-01-01"), Calendar::NoLeap);
   EXPECT_TRUE(dm.active());
   const auto& names = dm.field_names();
@@ -177,17 +186,20 @@ TEST(DataModels, FilesNeedCoupledForcingAndCoverTheRun) {
   }
   // run.duration 1 day but the file holds 12 hours.
   try {
-    DataModels dm(config(std::string(kGridYaml) + "run: {duration: 1 day}\nforcing:\n  source: coupled\n" +
-                         files),
+    DataModels dm(config(std::string(kGridYaml) +
+                         "run: {duration: 1 day}\nforcing:\n  source: coupled\n" + files),
                   g, parse_datetime("2000-01-01"), Calendar::NoLeap);
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("short.nc: variable 'uas': no data for 2000-01-02 00:00:00"), std::string::npos) << m;
+    EXPECT_NE(m.find("short.nc: variable 'uas': no data for 2000-01-02 00:00:00"),
+              std::string::npos)
+        << m;
     EXPECT_NE(m.find("forcing.files.atmosphere.cyclic"), std::string::npos) << m;
   }
   // Cyclic: covered.
-  Config cyc = config(std::string(kGridYaml) + "run: {duration: 1 day}\nforcing:\n  source: coupled\n" + files);
+  Config cyc = config(std::string(kGridYaml) +
+                      "run: {duration: 1 day}\nforcing:\n  source: coupled\n" + files);
   cyc.set_override("forcing.files.atmosphere.cyclic=true");
   EXPECT_NO_THROW(DataModels(cyc, g, parse_datetime("2000-01-01"), Calendar::NoLeap));
 }
@@ -195,9 +207,11 @@ TEST(DataModels, FilesNeedCoupledForcingAndCoverTheRun) {
 TEST(DataModels, SetImportsFillsTheModelsImportFields) {
   const std::string elements = dir() + "one.txt";
   std::ofstream(elements) << "x y r thickness\n30e3 25e3 4e3 1.0\n";
-  const Config c = config(std::string(kGridYaml) + "packing: {kind: file, file: " + elements +
-                          "}\ncontact: {model: none}\nrun: {duration: 2 hour}\nforcing:\n  source: coupled\n  files: "
-                          "{atmosphere: {file: " + dir() + "atm.nc, vars: {tas: t2m, prra: ''}}}\n");
+  const Config c = config(
+      std::string(kGridYaml) + "packing: {kind: file, file: " + elements +
+      "}\ncontact: {model: none}\nrun: {duration: 2 hour}\nforcing:\n  source: coupled\n  files: "
+      "{atmosphere: {file: " +
+      dir() + "atm.nc, vars: {tas: t2m, prra: ''}}}\n");
   Model model(c);
   DataModels dm(c, model.grid(), parse_datetime("2000-01-01"), Calendar::NoLeap);
   const double dt = 1800.0;
@@ -216,9 +230,10 @@ TEST(DataModels, NormalYearGenerator) {
       "grid: {nx: 50, ny: 50, dx: 20 km, dy: 20 km, projection: plane, reference_latitude: 75,\n"
       "       pole_x: 500 km, pole_y: 500 km, land: basin_island,\n"
       "       basin: {radius: 470 km, island_radius: 70 km, island_x: 140 km, island_y: 60 km}}\n";
-  const Config c = config(grid_yaml + "run: {duration: 730 day}\nforcing:\n  source: coupled\n  files:\n" +
-                          "    atmosphere: {file: " + out + "/normal_year_atmosphere.nc, cyclic: true}\n" +
-                          "    ocean: {file: " + out + "/normal_year_ocean.nc, cyclic: true}\n");
+  const Config c =
+      config(grid_yaml + "run: {duration: 730 day}\nforcing:\n  source: coupled\n  files:\n" +
+             "    atmosphere: {file: " + out + "/normal_year_atmosphere.nc, cyclic: true}\n" +
+             "    ocean: {file: " + out + "/normal_year_ocean.nc, cyclic: true}\n");
   const Grid g = Grid::from_config(c);
   DataModels dm(c, g, parse_datetime("2000-03-01"), Calendar::NoLeap);
   EXPECT_EQ(dm.field_names().size(), 16u);
@@ -247,8 +262,8 @@ TEST(DataModels, NormalYearGenerator) {
     for (int j = 2; j < g.ny() - 2; ++j)
       for (int i = 2; i < g.nx() - 2; ++i) {
         const std::size_t k = g.index(i, j);
-        if (!(g.is_ocean(k) && g.is_ocean(i + 1, j) && g.is_ocean(i - 1, j) && g.is_ocean(i, j + 1) &&
-              g.is_ocean(i, j - 1)))
+        if (!(g.is_ocean(k) && g.is_ocean(i + 1, j) && g.is_ocean(i - 1, j) &&
+              g.is_ocean(i, j + 1) && g.is_ocean(i, j - 1)))
           continue;
         const double f = 2 * 7.292e-5 * std::sin(g.lat()[k] * M_PI / 180.0);
         umax = std::max(umax, std::fabs(dm.field("So_u")[k]));

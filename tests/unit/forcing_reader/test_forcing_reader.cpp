@@ -19,7 +19,9 @@ using floes::test::TestVar;
 
 namespace {
 
-std::string tmp(const std::string& name) { return testing::TempDir() + "forcing_" + name + ".nc"; }
+std::string tmp(const std::string& name) {
+  return testing::TempDir() + "forcing_" + name + ".nc";
+}
 
 // 4 x 3 cells of 10 km, plane projection labelled at 75 N, 0 E about its centre.
 Grid small_grid() {
@@ -58,7 +60,8 @@ void expect_error(F&& f, std::initializer_list<std::string> parts) {
     ADD_FAILURE() << "no error thrown";
   } catch (const InputError& e) {
     const std::string msg = e.what();
-    for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+    for (const auto& p : parts)
+      EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
   }
 }
 
@@ -116,10 +119,10 @@ TEST(ForcingReader, ThreeCalendarsAndAliases) {
     Calendar cal;
     double days;
   };
-  for (const Case& c : {Case{"standard", Calendar::Standard, 91}, Case{"gregorian", Calendar::Standard, 91},
-                        Case{"proleptic_gregorian", Calendar::Standard, 91},
-                        Case{"noleap", Calendar::NoLeap, 90}, Case{"365_day", Calendar::NoLeap, 90},
-                        Case{"360_day", Calendar::Day360, 90}}) {
+  for (const Case& c :
+       {Case{"standard", Calendar::Standard, 91}, Case{"gregorian", Calendar::Standard, 91},
+        Case{"proleptic_gregorian", Calendar::Standard, 91}, Case{"noleap", Calendar::NoLeap, 90},
+        Case{"365_day", Calendar::NoLeap, 90}, Case{"360_day", Calendar::Day360, 90}}) {
     TestFile f = on_grid(g, {}, {"tas", "K", [](int k, int, int) { return 1.0 * k; }});
     for (int d = 0; d < 120; ++d) f.times.push_back(d);
     f.time_units = "days since 1999-12-01";
@@ -195,9 +198,10 @@ TEST(ForcingReader, CyclicFileLongerThanAYearIsAnError) {
   TestFile f = on_grid(g, {0, 200, 400}, {"tas", "K", [](int, int, int) { return 1.0; }});
   f.time_units = "days since 2000-01-01";
   f.write(tmp("cyclic_long"));
-  expect_error([&] { ForcingReader r(tmp("cyclic_long"), g, opts("2000-01-01", Calendar::NoLeap, true)); },
-               {tmp("cyclic_long"), "at most one year", "365 days", "2000-01-01 00:00:00",
-                "forcing.files.atmosphere.cyclic"});
+  expect_error(
+      [&] { ForcingReader r(tmp("cyclic_long"), g, opts("2000-01-01", Calendar::NoLeap, true)); },
+      {tmp("cyclic_long"), "at most one year", "365 days", "2000-01-01 00:00:00",
+       "forcing.files.atmosphere.cyclic"});
 }
 
 TEST(ForcingReader, UnitConversions) {
@@ -308,8 +312,9 @@ TEST(ForcingReader, FillOverLandTakesTheLandValue) {
 
 TEST(ForcingReaderErrors, MissingFile) {
   const Grid g = small_grid();
-  expect_error([&] { ForcingReader r("/nonexistent/forcing.nc", g, opts("2000-01-01", Calendar::NoLeap)); },
-               {"/nonexistent/forcing.nc", "not found"});
+  expect_error(
+      [&] { ForcingReader r("/nonexistent/forcing.nc", g, opts("2000-01-01", Calendar::NoLeap)); },
+      {"/nonexistent/forcing.nc", "not found"});
 }
 
 TEST(ForcingReaderErrors, MissingVariable) {
@@ -329,9 +334,9 @@ TEST(ForcingReaderErrors, WrongDimensions) {
   f.vars.push_back({"tas", "K", [](int, int, int) { return 250.0; }});
   f.write(tmp("dims"));
   ForcingReader r(tmp("dims"), g, opts("2000-01-01", Calendar::NoLeap));
-  expect_error([&] { r.add_variable("tas", "K", 0.0); },
-               {tmp("dims"), "variable 'tas'", "wrong dimensions", "(time=2, y=5, x=4)",
-                "(y, x) = (3, 4)"});
+  expect_error(
+      [&] { r.add_variable("tas", "K", 0.0); },
+      {tmp("dims"), "variable 'tas'", "wrong dimensions", "(time=2, y=5, x=4)", "(y, x) = (3, 4)"});
 }
 
 TEST(ForcingReaderErrors, TimesThatDoNotCoverTheRun) {
@@ -365,8 +370,8 @@ TEST(ForcingReaderErrors, NaNOverOcean) {
   std::vector<double> out;
   EXPECT_NO_THROW(r.values(v, 0.5 * 3600.0, out));
   expect_error([&] { r.values(v, 1.5 * 3600.0, out); },
-               {tmp("nan"), "variable 'tas'", "2000-01-01 02:00:00", "record 2",
-                "(i, j) = (2, 1)", "no fill"});
+               {tmp("nan"), "variable 'tas'", "2000-01-01 02:00:00", "record 2", "(i, j) = (2, 1)",
+                "no fill"});
 }
 
 TEST(ForcingReaderErrors, FillValueOverOcean) {
@@ -378,9 +383,9 @@ TEST(ForcingReaderErrors, FillValueOverOcean) {
   ForcingReader r(tmp("fill"), g, opts("2000-01-01", Calendar::NoLeap));
   const int id = r.add_variable("tos", "K", 0.0);
   std::vector<double> out;
-  expect_error([&] { r.values(id, 0.0, out); },
-               {tmp("fill"), "variable 'tos'", "2000-01-01 00:00:00", "_FillValue",
-                "(i, j) = (3, 0)"});
+  expect_error(
+      [&] { r.values(id, 0.0, out); },
+      {tmp("fill"), "variable 'tos'", "2000-01-01 00:00:00", "_FillValue", "(i, j) = (3, 0)"});
 }
 
 TEST(ForcingReaderErrors, IncompatibleAndMissingUnits) {
@@ -405,8 +410,9 @@ TEST(ForcingReaderErrors, RegionalGridNotCoveringAnOceanCell) {
   f.vars.push_back({"tas", "K", [](int, int, int) { return 250.0; }});
   f.write(tmp("regional"));
   ForcingReader r(tmp("regional"), g, opts("2000-01-01", Calendar::NoLeap));
-  expect_error([&] { r.add_variable("tas", "K", 0.0); },
-               {tmp("regional"), "variable 'tas'", "lies outside its lat/lon grid", "lat 60 to 70"});
+  expect_error(
+      [&] { r.add_variable("tas", "K", 0.0); },
+      {tmp("regional"), "variable 'tas'", "lies outside its lat/lon grid", "lat 60 to 70"});
 }
 
 TEST(ForcingReaderErrors, NoTimeAxisAndBadCalendar) {
