@@ -58,8 +58,8 @@ class DataModels {
 
   /// Fill the model's import fields with the forcing at model time t: evaluate(t), then copy
   /// each field into model.import_field(name). The run loop calls it once per coupling step
-  /// with the mid-point of the step, t = model.time() + 0.5 * dt, so that the step sees the
-  /// forcing at its centre (second-order in dt for the step mean of linear-in-time forcing).
+  /// with the mid-point of the step, t = model.time() + 0.5 * dt: for forcing linear in time
+  /// between records that value is the exact mean over the step.
   void set_imports(Model& model, double t);
 
  private:

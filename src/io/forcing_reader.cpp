@@ -529,6 +529,22 @@ int ForcingReader::add_variable(const std::string& name, const std::string& unit
       std::size_t kj = 0, ki0 = 0, ki1 = 0;
       double wj = 0, wi = 0;
       bool ok = find_interval(lat, g.lat()[c], kj, wj);
+      // Polar caps of a global grid: a cell poleward of the last latitude row, when that row
+      // lies within 1.5 spacings of the pole (Gaussian grids such as JRA55-do's have no row
+      // at the pole), takes the values of the last row, interpolated in longitude.
+      if (!ok && global) {
+        const double lt = g.lat()[c];
+        const std::size_t n = lat.size();
+        if (lt > lat.back() && 90.0 - lat.back() <= 1.5 * (lat[n - 1] - lat[n - 2]) + 1e-9) {
+          ok = true;
+          kj = n - 2;
+          wj = 1.0;
+        } else if (lt < lat.front() && lat.front() + 90.0 <= 1.5 * (lat[1] - lat[0]) + 1e-9) {
+          ok = true;
+          kj = 0;
+          wj = 0.0;
+        }
+      }
       // Longitude of the cell moved into [lon.front(), lon.front() + 360).
       double x = std::fmod(g.lon()[c] - lon.front(), 360.0);
       if (x < 0) x += 360.0;

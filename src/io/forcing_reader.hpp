@@ -21,7 +21,9 @@
 // netCDF default fill when neither is given) and NaN are missing: an error over an ocean cell
 // of floes' grid, replaced by the caller's land value over land. Nothing is extrapolated:
 // times outside the axis (non-cyclic) and ocean cells outside a regional lat/lon grid are
-// errors naming the file, the variable and the date.
+// errors naming the file, the variable and the date. (The one exception: cells poleward of
+// the last row of a global grid whose last row lies within 1.5 spacings of the pole take
+// that row's values, interpolated in longitude.)
 #include <cstddef>
 #include <memory>
 #include <string>

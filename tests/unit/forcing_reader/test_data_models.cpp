@@ -204,6 +204,25 @@ TEST(DataModels, FilesNeedCoupledForcingAndCoverTheRun) {
   EXPECT_NO_THROW(DataModels(cyc, g, parse_datetime("2000-01-01"), Calendar::NoLeap));
 }
 
+TEST(DataModels, RelativeFileNamesAreRelativeToTheConfigFile) {
+  const Grid g = test_grid();
+  const std::string d = dir() + "scene_dir/";
+  std::filesystem::create_directories(d);
+  TestFile a = grid_file(g, {0, 12});
+  a.vars.push_back({"uas", "m s-1", [](int, int, int) { return 3.0; }});
+  a.write(d + "rel_uas.nc");
+  std::ofstream(d + "scene.yaml") << kGridYaml
+                                  << "run: {duration: 6 hour}\nforcing:\n  source: coupled\n"
+                                     "  files: {atmosphere: {file: 'rel_{var}.nc', vars: {vas: '', "
+                                     "tas: '', huss: '', rsds: '', rlds: '', prsn: '', prra: '', "
+                                     "psl: ''}}}\n";
+  const Config c = Config::from_file(schema(), d + "scene.yaml");
+  DataModels dm(c, g, parse_datetime("2000-01-01"), Calendar::NoLeap);
+  ASSERT_EQ(dm.field_names(), std::vector<std::string>{"Sa_u"});
+  dm.evaluate(3600.0);
+  EXPECT_EQ(dm.field("Sa_u")[0], 3.0);
+}
+
 TEST(DataModels, SetImportsFillsTheModelsImportFields) {
   const std::string elements = dir() + "one.txt";
   std::ofstream(elements) << "x y r thickness\n30e3 25e3 4e3 1.0\n";

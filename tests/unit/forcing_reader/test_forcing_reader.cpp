@@ -292,6 +292,30 @@ TEST(ForcingReader, GlobalLongitudeWraps) {
   }
 }
 
+TEST(ForcingReader, PolarCapOfAGlobalGridTakesTheLastRow) {
+  // Global 5-degree grid with rows at -87.5 .. 87.5 holding 100 j + i: a cell at 89 N (or
+  // 89 S), 2.5 W takes the last (first) row interpolated in longitude.
+  for (double ref_lat : {89.0, -89.0}) {
+    ProjectionParams p;
+    p.kind = Projection::Plane;
+    p.ref_lat_deg = ref_lat;
+    p.ref_lon_deg = -2.5;
+    const Grid g = Grid::uniform(1, 1, -500.0, -500.0, 1000.0, 1000.0, p);
+    TestFile f;
+    f.latlon = true;
+    for (double la = -87.5; la <= 87.5; la += 5.0) f.lat.push_back(la);
+    for (int i = 0; i < 72; ++i) f.lon.push_back(5.0 * i);
+    f.times = {0};
+    f.vars.push_back({"tas", "K", [](int, int j, int i) { return 100.0 * j + i; }});
+    f.write(tmp("polar"));
+    ForcingReader r(tmp("polar"), g, opts("2000-01-01", Calendar::NoLeap));
+    const int v = r.add_variable("tas", "K", 0.0);
+    std::vector<double> out;
+    r.values(v, 0.0, out);
+    EXPECT_NEAR(out[0], (ref_lat > 0 ? 3500.0 : 0.0) + 35.5, 1e-9) << ref_lat;
+  }
+}
+
 TEST(ForcingReader, FillOverLandTakesTheLandValue) {
   Grid g = small_grid();
   std::vector<std::uint8_t> mask(g.size(), 1);
