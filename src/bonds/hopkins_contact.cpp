@@ -178,78 +178,211 @@ BondWorld HopkinsContact::world(const ElementStore& e, const Domain& domain, std
   return w;
 }
 
+namespace {
+// Round to the nearest integer without a libm call (|t| < 2^51), so the pass vectorises.
+inline double round_nearest(double t) {
+  const double big = 6755399441055744.0;  // 1.5 * 2^52
+  return (t + big) - big;
+}
+}  // namespace
+
+void HopkinsContact::bond_pass(const ElementStore& e, const Domain& domain) {
+  const std::size_t nb = bonds_.size();
+  bfx_.resize(nb);
+  bfy_.resize(nb);
+  bti_.resize(nb);
+  btj_.resize(nb);
+  ok_.resize(nb);
+  const std::uint32_t* __restrict bi = bonds_.i.data();
+  const std::uint32_t* __restrict bj = bonds_.j.data();
+  const double* __restrict p1ix = bonds_.p1ix.data();
+  const double* __restrict p1iy = bonds_.p1iy.data();
+  const double* __restrict p2ix = bonds_.p2ix.data();
+  const double* __restrict p2iy = bonds_.p2iy.data();
+  const double* __restrict p1jx = bonds_.p1jx.data();
+  const double* __restrict p1jy = bonds_.p1jy.data();
+  const double* __restrict p2jx = bonds_.p2jx.data();
+  const double* __restrict p2jy = bonds_.p2jy.data();
+  const double* __restrict c1v = bonds_.chi1.data();
+  const double* __restrict c2v = bonds_.chi2.data();
+  const double* __restrict Lv = bonds_.width.data();
+  const double* __restrict knv = kn_.data();
+  const double* __restrict ksv = ks_.data();
+  const double* __restrict stv = sig_t_.data();
+  const double* __restrict scv = sig_c_.data();
+  const double* __restrict cnv = cn_.data();
+  const double* __restrict csv = cs_.data();
+  const double* __restrict X = e.x.data();
+  const double* __restrict Y = e.y.data();
+  const double* __restrict VX = e.vx.data();
+  const double* __restrict VY = e.vy.data();
+  const double* __restrict W = e.omega.data();
+  const double* __restrict C = cos_.data();
+  const double* __restrict S = sin_.data();
+  double* __restrict ofx = bfx_.data();
+  double* __restrict ofy = bfy_.data();
+  double* __restrict oti = bti_.data();
+  double* __restrict otj = btj_.data();
+  std::uint8_t* __restrict ok = ok_.data();
+  const double Lx = domain.length_x(), Ly = domain.length_y();
+  const double wx = domain.periodic_x ? 1.0 : 0.0, wy = domain.periodic_y ? 1.0 : 0.0;
+  const double iLx = 1.0 / Lx, iLy = 1.0 / Ly;
+  const double tphi = tan_phi_;
+  for (std::size_t b = 0; b < nb; ++b) {
+    const std::uint32_t i = bi[b], j = bj[b];
+    const double ci = C[i], si = S[i], cj = C[j], sj = S[j];
+    const double a1x = ci * p1ix[b] - si * p1iy[b], a1y = si * p1ix[b] + ci * p1iy[b];
+    const double a2x = ci * p2ix[b] - si * p2iy[b], a2y = si * p2ix[b] + ci * p2iy[b];
+    const double c1x = cj * p1jx[b] - sj * p1jy[b], c1y = sj * p1jx[b] + cj * p1jy[b];
+    const double c2x = cj * p2jx[b] - sj * p2jy[b], c2y = sj * p2jx[b] + cj * p2jy[b];
+    double dx = X[j] - X[i], dy = Y[j] - Y[i];
+    dx -= wx * Lx * round_nearest(dx * iLx);  // nearest image (no-op when not periodic)
+    dy -= wy * Ly * round_nearest(dy * iLy);
+    const double s1x = dx + c1x - a1x, s1y = dy + c1y - a1y;
+    const double s2x = dx + c2x - a2x, s2y = dy + c2y - a2y;
+    double mx = a2x + c2x - a1x - c1x, my = a2y + c2y - a1y - c1y;
+    const double inv = 1.0 / std::sqrt(mx * mx + my * my);
+    mx *= inv;
+    my *= inv;
+    const double sg = (mx * dy - my * dx) > 0 ? -1.0 : 1.0;  // b_e from j towards i
+    const double bx = -my * sg, by = mx * sg;
+    const double kn = knv[b], ks = ksv[b];
+    const double sn1 = kn * (s1x * bx + s1y * by), sn2 = kn * (s2x * bx + s2y * by);
+    const double ss1 = ks * (s1x * mx + s1y * my), ss2 = ks * (s2x * mx + s2y * my);
+    const double x1 = c1v[b], x2 = c2v[b];
+    // failure flags at the span ends (the scalar path handles flagged bonds)
+    const double dn = sn2 - sn1, ds = ss2 - ss1;
+    const double n1 = sn1 + dn * x1, n2 = sn1 + dn * x2;
+    const double t1 = ss1 + ds * x1, t2 = ss1 + ds * x2;
+    const double st = stv[b], sc = scv[b];
+    const bool good = (n1 >= -st) & (n2 >= -st) & (n1 <= sc) & (n2 <= sc) &
+                      (std::abs(t1) <= tphi * (n1 + st)) & (std::abs(t2) <= tphi * (n2 + st));
+    ok[b] = good ? 1 : 0;
+    // closed-form force and torques over [chi1, chi2]
+    const double d1 = x2 - x1, d2 = 0.5 * (x2 * x2 - x1 * x1);
+    const double d3 = (x2 * x2 * x2 - x1 * x1 * x1) * (1.0 / 3.0);
+    const double g1x = sn1 * bx + ss1 * mx, g1y = sn1 * by + ss1 * my;
+    const double dgx = dn * bx + ds * mx, dgy = dn * by + ds * my;
+    const double L = Lv[b];
+    double Fx = L * (g1x * d1 + dgx * d2), Fy = L * (g1y * d1 + dgy * d2);
+    const double dax = a2x - a1x, day = a2y - a1y, dcx = c2x - c1x, dcy = c2y - c1y;
+    double Ti = L * ((a1x * g1y - a1y * g1x) * d1 +
+                     ((a1x * dgy - a1y * dgx) + (dax * g1y - day * g1x)) * d2 +
+                     (dax * dgy - day * dgx) * d3);
+    double Tj = -L * ((c1x * g1y - c1y * g1x) * d1 +
+                      ((c1x * dgy - c1y * dgx) + (dcx * g1y - dcy * g1x)) * d2 +
+                      (dcx * dgy - dcy * dgx) * d3);
+    // damping on the relative velocity at the bond centre (c relative to x_i)
+    const double cx = 0.25 * (a1x + a2x + c1x + c2x) + 0.5 * dx;
+    const double cy = 0.25 * (a1y + a2y + c1y + c2y) + 0.5 * dy;
+    const double rjx = cx - dx, rjy = cy - dy;
+    const double vrx = (VX[j] - W[j] * rjy) - (VX[i] - W[i] * cy);
+    const double vry = (VY[j] + W[j] * rjx) - (VY[i] + W[i] * cx);
+    const double root = std::sqrt(d1);
+    const double cn = cnv[b] * root, cs = csv[b] * root;
+    const double vb = vrx * bx + vry * by, vm = vrx * mx + vry * my;
+    const double dfx = cn * vb * bx + cs * vm * mx, dfy = cn * vb * by + cs * vm * my;
+    Fx += dfx;
+    Fy += dfy;
+    Ti += cx * dfy - cy * dfx;
+    Tj -= rjx * dfy - rjy * dfx;
+    ofx[b] = Fx;
+    ofy[b] = Fy;
+    oti[b] = Ti;
+    otj[b] = Tj;
+  }
+}
+
+bool HopkinsContact::bond_scalar(const ElementStore& e, const Domain& domain, std::size_t b,
+                                 BondForce& out) {
+  const std::uint32_t i = bonds_.i[b], j = bonds_.j[b];
+  const BondWorld w = world(e, domain, b);
+  const BondStiffness k{kn_[b], ks_[b]};
+  const BondFrame f = bond_frame(w, k);
+  double chi1 = bonds_.chi1[b], chi2 = bonds_.chi2[b];
+  if (p_.failure) {
+    // cheap pre-check: the tractions are linear, extremes at the span ends
+    const double dn = f.sn2 - f.sn1, ds = f.ss2 - f.ss1;
+    const double n1 = f.sn1 + dn * chi1, n2 = f.sn1 + dn * chi2;
+    const double s1 = f.ss1 + ds * chi1, s2 = f.ss1 + ds * chi2;
+    const double st = sig_t_[b], sc = sig_c_[b];
+    const bool ok = n1 >= -st && n2 >= -st && n1 <= sc && n2 <= sc &&
+                    std::abs(s1) <= tan_phi_ * (n1 + st) && std::abs(s2) <= tan_phi_ * (n2 + st);
+    if (!ok) {
+      const BondFailure r = bond_failure(f, BondStrength{st, sc, tan_phi_}, chi1, chi2, p_.chi_eps);
+      // location: the bond point at chi_at, midway between the two faces
+      const double c = r.chi_at;
+      BondBreakEvent ev;
+      ev.time = time_;
+      ev.x = e.x[i] + 0.5 * ((w.a1x + c * (w.a2x - w.a1x)) + (w.dx + w.c1x + c * (w.c2x - w.c1x)));
+      ev.y = e.y[i] + 0.5 * ((w.a1y + c * (w.a2y - w.a1y)) + (w.dy + w.c1y + c * (w.c2y - w.c1y)));
+      ev.mode = r.mode;
+      ev.id_i = bonds_.id_i[b];
+      ev.id_j = bonds_.id_j[b];
+      ev.full = r.broken;
+      bonds_.record(ev);
+      if (r.broken) {
+        bonds_.intact[b] = 0;
+        bonds_.chi1[b] = bonds_.chi2[b] = c;
+        return false;
+      }
+      chi1 = bonds_.chi1[b] = r.chi1;
+      chi2 = bonds_.chi2[b] = r.chi2;
+    }
+  }
+  const double L = bonds_.width[b];
+  BondForce F = bond_force(w, f, L, chi1, chi2);
+  if (p_.zeta_b > 0) {
+    // viscous damping on the relative velocity at the bond centre c (relative to x_i)
+    const double cx = 0.25 * (w.a1x + w.a2x + w.dx + w.c1x + w.dx + w.c2x);
+    const double cy = 0.25 * (w.a1y + w.a2y + w.dy + w.c1y + w.dy + w.c2y);
+    const double rjx = cx - w.dx, rjy = cy - w.dy;  // c - x_j
+    const double vrx = (e.vx[j] - e.omega[j] * rjy) - (e.vx[i] - e.omega[i] * cy);
+    const double vry = (e.vy[j] + e.omega[j] * rjx) - (e.vy[i] + e.omega[i] * cx);
+    // c = 2 zeta_b sqrt(m_red k L (chi2 - chi1)); the intact fraction enters as its root
+    const double frac = chi2 - chi1;
+    const double root = frac == 1.0 ? 1.0 : std::sqrt(frac);
+    const double cn = cn_[b] * root, cs = cs_[b] * root;
+    const double vb = vrx * f.bx + vry * f.by, vm = vrx * f.mx + vry * f.my;
+    const double dfx = cn * vb * f.bx + cs * vm * f.mx, dfy = cn * vb * f.by + cs * vm * f.my;
+    F.fx += dfx;
+    F.fy += dfy;
+    F.ti += cx * dfy - cy * dfx;
+    F.tj -= rjx * dfy - rjy * dfx;
+  }
+  out = F;
+  return true;
+}
+
 void HopkinsContact::add_forces(ElementStore& e, const PairList& pairs, const Domain& domain,
                                 double dt) {
   if (bond_version_ != bonds_.version() || hist_.size() != pairs.size()) on_rebuild(e, pairs);
   update_trig(e);
-  // ---- bonds: contiguous loop over the bond table
+  // ---- bonds: contiguous loop over the bond table. A branch-free pass computes every bond's
+  // elastic and damping force from its current span and flags the bonds whose span ends break
+  // a criterion; those are redone by the scalar path (failure, then force); then scatter.
   const std::size_t nb = bonds_.size();
+  bond_pass(e, domain);
   double* fx = e.fx.data();
   double* fy = e.fy.data();
   double* tq = e.torque.data();
   for (std::size_t b = 0; b < nb; ++b) {
     if (!bonds_.intact[b]) continue;
     const std::uint32_t i = bonds_.i[b], j = bonds_.j[b];
-    const BondWorld w = world(e, domain, b);
-    const BondStiffness k{kn_[b], ks_[b]};
-    const BondFrame f = bond_frame(w, k);
-    double chi1 = bonds_.chi1[b], chi2 = bonds_.chi2[b];
-    if (p_.failure) {
-      // cheap pre-check: the tractions are linear, extremes at the span ends
-      const double dn = f.sn2 - f.sn1, ds = f.ss2 - f.ss1;
-      const double n1 = f.sn1 + dn * chi1, n2 = f.sn1 + dn * chi2;
-      const double s1 = f.ss1 + ds * chi1, s2 = f.ss1 + ds * chi2;
-      const double st = sig_t_[b], sc = sig_c_[b];
-      const bool ok = n1 >= -st && n2 >= -st && n1 <= sc && n2 <= sc &&
-                      std::abs(s1) <= tan_phi_ * (n1 + st) && std::abs(s2) <= tan_phi_ * (n2 + st);
-      if (!ok) {
-        const BondFailure r = bond_failure(f, BondStrength{st, sc, tan_phi_}, chi1, chi2, p_.chi_eps);
-        // location: the bond point at chi_at, midway between the two faces
-        const double c = r.chi_at;
-        BondBreakEvent ev;
-        ev.time = time_;
-        ev.x = e.x[i] + 0.5 * ((w.a1x + c * (w.a2x - w.a1x)) + (w.dx + w.c1x + c * (w.c2x - w.c1x)));
-        ev.y = e.y[i] + 0.5 * ((w.a1y + c * (w.a2y - w.a1y)) + (w.dy + w.c1y + c * (w.c2y - w.c1y)));
-        ev.mode = r.mode;
-        ev.id_i = bonds_.id_i[b];
-        ev.id_j = bonds_.id_j[b];
-        ev.full = r.broken;
-        bonds_.record(ev);
-        if (r.broken) {
-          bonds_.intact[b] = 0;
-          bonds_.chi1[b] = bonds_.chi2[b] = c;
-          continue;
-        }
-        chi1 = bonds_.chi1[b] = r.chi1;
-        chi2 = bonds_.chi2[b] = r.chi2;
-      }
+    if (p_.failure && !ok_[b]) {
+      BondForce F;
+      if (!bond_scalar(e, domain, b, F)) continue;
+      bfx_[b] = F.fx;
+      bfy_[b] = F.fy;
+      bti_[b] = F.ti;
+      btj_[b] = F.tj;
     }
-    const double L = bonds_.width[b];
-    BondForce F = bond_force(w, f, L, chi1, chi2);
-    if (p_.zeta_b > 0) {
-      // viscous damping on the relative velocity at the bond centre c (relative to x_i)
-      const double cx = 0.25 * (w.a1x + w.a2x + w.dx + w.c1x + w.dx + w.c2x);
-      const double cy = 0.25 * (w.a1y + w.a2y + w.dy + w.c1y + w.dy + w.c2y);
-      const double rjx = cx - w.dx, rjy = cy - w.dy;  // c - x_j
-      const double vrx = (e.vx[j] - e.omega[j] * rjy) - (e.vx[i] - e.omega[i] * cy);
-      const double vry = (e.vy[j] + e.omega[j] * rjx) - (e.vy[i] + e.omega[i] * cx);
-      // c = 2 zeta_b sqrt(m_red k L (chi2 - chi1)); the intact fraction enters as its root
-      const double frac = chi2 - chi1;
-      const double root = frac == 1.0 ? 1.0 : std::sqrt(frac);
-      const double cn = cn_[b] * root, cs = cs_[b] * root;
-      const double vb = vrx * f.bx + vry * f.by, vm = vrx * f.mx + vry * f.my;
-      const double dfx = cn * vb * f.bx + cs * vm * f.mx, dfy = cn * vb * f.by + cs * vm * f.my;
-      F.fx += dfx;
-      F.fy += dfy;
-      F.ti += cx * dfy - cy * dfx;
-      F.tj -= rjx * dfy - rjy * dfx;
-    }
-    fx[i] += F.fx;
-    fy[i] += F.fy;
-    fx[j] -= F.fx;
-    fy[j] -= F.fy;
-    tq[i] += F.ti;
-    tq[j] += F.tj;
+    fx[i] += bfx_[b];
+    fy[i] += bfy_[b];
+    fx[j] -= bfx_[b];
+    fy[j] -= bfy_[b];
+    tq[i] += bti_[b];
+    tq[j] += btj_[b];
   }
   // ---- unbonded contacts over the pair list; bonded pairs are skipped
   const std::size_t np = pairs.size();

@@ -90,6 +90,11 @@ class HopkinsContact final : public ContactModel {
   void refresh_bond_constants(const ElementStore& e);
   void update_trig(const ElementStore& e);
   BondWorld world(const ElementStore& e, const Domain& domain, std::size_t b) const;
+  /// Branch-free pass over all bonds: force, torques and a failure flag per bond.
+  void bond_pass(const ElementStore& e, const Domain& domain);
+  /// One bond by the reference path: failure check (partial/full, recorded), then force.
+  /// Returns false when the bond broke.
+  bool bond_scalar(const ElementStore& e, const Domain& domain, std::size_t b, BondForce& out);
 
   HopkinsParams p_;
   HopkinsContactParams cp_;
@@ -107,6 +112,8 @@ class HopkinsContact final : public ContactModel {
   std::vector<std::int32_t> pair_bond_;  // bond index of the pair, -1 when not bonded
   // scratch
   std::vector<double> cos_, sin_, dA_, dr_;
+  std::vector<double> bfx_, bfy_, bti_, btj_;  // per-bond force on i and torques
+  std::vector<std::uint8_t> ok_;               // 1: the span ends satisfy every criterion
   double time_ = 0;
   double ridged_area_ = 0;
 };
