@@ -87,12 +87,13 @@ void BondTable::create_from_edges(const ElementStore& e, const Domain& domain,
 }
 
 std::size_t BondTable::create_by_gap(const ElementStore& e, const Domain& domain,
-                                     double gap_tolerance, double width_factor) {
+                                     double gap_tolerance, double width_factor,
+                                     double relative_tolerance) {
   const std::size_t n = e.size();
   if (n < 2) return 0;
   double rmax = 0;
   for (double r : e.radius) rmax = std::max(rmax, r);
-  const double cell = 2.0 * rmax + std::max(gap_tolerance, 0.0);
+  const double cell = 2.0 * rmax + std::max(gap_tolerance + relative_tolerance * rmax, 0.0);
   double xmin = e.x[0], ymin = e.y[0], xmax = e.x[0], ymax = e.y[0];
   for (std::size_t k = 0; k < n; ++k) {
     xmin = std::min(xmin, e.x[k]);
@@ -129,7 +130,8 @@ std::size_t BondTable::create_by_gap(const ElementStore& e, const Domain& domain
           if (e.is_fixed(a) && e.is_fixed(b)) continue;
           const double dx = domain.wrap_dx(e.x[b] - e.x[a]), dy = domain.wrap_dy(e.y[b] - e.y[a]);
           const double d = std::sqrt(dx * dx + dy * dy);
-          if (d - e.radius[a] - e.radius[b] < gap_tolerance)
+          const double rmin = std::min(e.radius[a], e.radius[b]);
+          if (d - e.radius[a] - e.radius[b] < gap_tolerance + relative_tolerance * rmin)
             found.push_back({a, b, width_factor * 2.0 * std::min(e.radius[a], e.radius[b])});
         }
       }

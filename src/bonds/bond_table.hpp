@@ -69,11 +69,12 @@ class BondTable {
   /// Bonds from a list, e.g. the shared edges of the initial power diagram (width = edge length).
   void create_from_edges(const ElementStore& e, const Domain& domain,
                          const std::vector<BondSpec>& edges);
-  /// Bonds between every pair of discs whose gap d - r_i - r_j is below gap_tolerance (m),
-  /// with width L = width_factor * 2 min(r_i, r_j) (PHYSICS §4 default: factor 1).
+  /// Bonds between every pair of discs whose gap d - r_i - r_j is below
+  /// gap_tolerance + relative_tolerance * min(r_i, r_j) (m), with width
+  /// L = width_factor * 2 min(r_i, r_j) (PHYSICS §4 default: factor 1).
   /// Fixed-fixed pairs are not bonded. Returns the number of bonds created.
   std::size_t create_by_gap(const ElementStore& e, const Domain& domain, double gap_tolerance,
-                            double width_factor = 1.0);
+                            double width_factor = 1.0, double relative_tolerance = 0.0);
 
   /// Refresh the local indices i, j from the global ids after the store was reordered or
   /// compacted. Bonds whose elements are gone are removed (returns how many).

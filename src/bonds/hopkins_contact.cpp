@@ -80,6 +80,7 @@ HopkinsParams HopkinsContact::params_from_config(const Config& c) {
   p.c_r = c.get_double(k + "c_r");
   p.zeta_c = c.get_double(k + "zeta_c");
   p.ridging = c.get_bool(k + "ridging");
+  p.bond_gap = c.get_double(k + "bond_gap");
   if (!(p.E > 0)) c.fail(k + "E", "must be > 0 Pa");
   if (p.calibration == BondCalibration::Hexagonal && p.nu > 1.0 / 3.0)
     c.fail(k + "nu",

@@ -39,6 +39,7 @@ struct HopkinsParams {
   double c_r = 2.6e4;    // ridging strength per unit thickness, N m-2
   double zeta_c = 0.2;   // damping ratio of unbonded contacts, 1
   bool ridging = true;   // false: unbonded contacts stay elastic (no cap, no plastic overlap)
+  double bond_gap = 0.01;  // random packings: bond discs with gap < bond_gap min(r_i, r_j), 1
 
   double shear_modulus() const { return E / (2.0 * (1.0 + nu)); }  // Pa
   /// Kernel parameters; without ridging the contact is purely elastic (no P_r cap).
@@ -66,6 +67,12 @@ class HopkinsContact final : public ContactModel {
   void after_substep(ElementStore& elements, const PairList& pairs, const Domain& domain,
                      double dt) override;
 
+  /// Initial bonds of a random packing: every pair with gap below bond_gap * min(r_i, r_j),
+  /// width 2 min(r_i, r_j). Returns the number created. (For a tessellation use
+  /// bonds().create_from_edges with the shared power-diagram edges.)
+  std::size_t create_bonds_by_gap(const ElementStore& e, const Domain& domain) {
+    return bonds_.create_by_gap(e, domain, 0.0, 1.0, p_.bond_gap);
+  }
   BondTable& bonds() { return bonds_; }
   const BondTable& bonds() const { return bonds_; }
   const HopkinsParams& params() const { return p_; }

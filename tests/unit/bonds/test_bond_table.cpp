@@ -97,6 +97,16 @@ TEST(BondTable, CreateByGapOnPeriodicLattice) {
   BondTable t;
   EXPECT_EQ(t.create_by_gap(e, lat.domain, 1e-6), 3u * e.size());  // 6 neighbours each
   EXPECT_DOUBLE_EQ(t.width[0], 2.0);                                 // 2 min(r_i, r_j)
+  // relative tolerance: pull the discs 1 % apart; 0.5 % of r fails, 3 % of r bonds them all
+  ElementStore f = e;
+  for (std::size_t k = 0; k < f.size(); ++k) f.radius[k] *= 0.99;
+  BondTable v, w;
+  EXPECT_EQ(v.create_by_gap(f, lat.domain, 0.0, 1.0, 0.005), 0u);
+  EXPECT_EQ(w.create_by_gap(f, lat.domain, 0.0, 1.0, 0.03), 3u * e.size());
+  HopkinsParams hp;
+  hp.bond_gap = 0.03;
+  HopkinsContact hc(hp);
+  EXPECT_EQ(hc.create_bonds_by_gap(f, lat.domain), 3u * e.size());
   BondTable u;
   u.create_from_edges(e, lat.domain, lat.edges);
   EXPECT_EQ(u.size(), 3u * e.size());
