@@ -24,6 +24,7 @@
 // e = exp(-zeta pi / sqrt(1 - zeta^2)), contact time pi / (w0 sqrt(1 - zeta^2)).
 #include <cmath>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "contact/contact_model.hpp"
@@ -133,6 +134,21 @@ class HookeContact : public ContactModel {
   const std::vector<double>& spring_x() const { return xi_x_; }
   const std::vector<double>& spring_y() const { return xi_y_; }
   const PairHistory& history() const { return history_; }
+
+  /// Springs, reduced masses and pair matching, for an exact restart.
+  struct State {
+    bool tracking = false;
+    std::vector<double> xi_x, xi_y, m_eff;
+    PairHistory::State history;
+  };
+  State state() const { return {tracking_, xi_x_, xi_y_, m_eff_, history_.state()}; }
+  void restore(State s) {
+    tracking_ = s.tracking;
+    xi_x_ = std::move(s.xi_x);
+    xi_y_ = std::move(s.xi_y);
+    m_eff_ = std::move(s.m_eff);
+    history_.restore(std::move(s.history));
+  }
   /// Number of listed pairs that overlap (r < r_i + r_j) in the store's current state.
   static std::size_t count_contacts(const ElementStore& elements, const PairList& pairs);
 

@@ -57,6 +57,8 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "override a key: --set run.duration='2 day'")->take_all();
   run->add_option("--out", out_dir, "output directory (default: output.dir of the scene)");
   run->add_flag("--quiet,-q", quiet, "no progress line and no summary");
+  std::string restart_file;
+  run->add_option("--restart", restart_file, "start from a restart file (sets restart.file)");
 
   std::string validate_path;
   std::vector<std::string> vsets;
@@ -89,6 +91,7 @@ int main(int argc, char** argv) {
       std::cout << validate_path << ": valid\n";
       return 0;
     }
+    if (!restart_file.empty()) sets.push_back("restart.file=" + restart_file);
     Config cfg = load(schema, config_path, sets);
     RunOptions opt;
     opt.out_dir = out_dir;

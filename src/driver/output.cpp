@@ -1,8 +1,10 @@
 #include "driver/output.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "core/config.hpp"
+#include "core/error.hpp"
 #include "io/history_writer.hpp"
 #include "model/model.hpp"
 #include "remap/simip_fields.hpp"
@@ -55,15 +57,66 @@ void OutputSchedule::after_step(const Model& model, double dt) {
   if (impl_->snapshots) impl_->snapshots->maybe_write(model.time(), model.elements(), nullptr);
 }
 
-void OutputSchedule::finish(const Model&) {
+void OutputSchedule::finish(const Model&, bool write_partial) {
   if (impl_->history) {
-    impl_->history->finalize();
+    impl_->history->finalize(write_partial);
     for (const auto& f : impl_->history->files_written()) files_.push_back(f);
   }
   if (impl_->snapshots) {
     impl_->snapshots->finalize();
     files_.push_back(impl_->snapshots->path());
   }
+}
+
+void OutputSchedule::save_state(StateBundle& b) const {
+  b.integers["history.enabled"] = {impl_->history ? 1 : 0};
+  if (!impl_->history) return;
+  const HistoryWriter::State st = impl_->history->state();
+  b.integers["history.started"] = {st.started ? 1 : 0};
+  b.reals["history.interval"] = {st.interval_start, st.interval_end, st.accumulated};
+  b.reals["history.last_siconc"] = st.last_siconc;
+  std::string names;
+  for (std::size_t k = 0; k < st.names.size(); ++k) {
+    names += (k ? "," : "") + st.names[k];
+    b.reals["history.sum." + st.names[k]] = st.sum[k];
+    b.reals["history.weight." + st.names[k]] = st.weight[k];
+    b.reals["history.last." + st.names[k]] = st.last[k];
+  }
+  b.texts["history.names"] = names;
+}
+
+void OutputSchedule::restore_state(const StateBundle& b) {
+  const auto en = b.integers.find("history.enabled");
+  if (!impl_->history || en == b.integers.end() || en->second.empty() || en->second[0] == 0) {
+    return;  // no accumulation saved (or none wanted now): the history starts afresh
+  }
+  auto reals = [&b](const std::string& name) -> const std::vector<double>& {
+    const auto it = b.reals.find(name);
+    if (it == b.reals.end()) throw Error("restart state has no entry '" + name + "'");
+    return it->second;
+  };
+  HistoryWriter::State st;
+  const auto started = b.integers.find("history.started");
+  st.started = started != b.integers.end() && !started->second.empty() && started->second[0];
+  const auto& iv = reals("history.interval");
+  if (iv.size() != 3) throw Error("restart entry 'history.interval' must have 3 values");
+  st.interval_start = iv[0];
+  st.interval_end = iv[1];
+  st.accumulated = iv[2];
+  st.last_siconc = reals("history.last_siconc");
+  const auto nt = b.texts.find("history.names");
+  const std::string names = nt == b.texts.end() ? std::string() : nt->second;
+  for (std::size_t p = 0; p < names.size();) {
+    const std::size_t q = std::min(names.find(',', p), names.size());
+    st.names.push_back(names.substr(p, q - p));
+    p = q + 1;
+  }
+  for (const auto& n : st.names) {
+    st.sum.push_back(reals("history.sum." + n));
+    st.weight.push_back(reals("history.weight." + n));
+    st.last.push_back(reals("history.last." + n));
+  }
+  impl_->history->restore(st);
 }
 
 }  // namespace floes

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/calendar.hpp"
+#include "core/state_bundle.hpp"
 
 namespace floes {
 
@@ -23,8 +24,13 @@ class OutputSchedule {
   void begin(const Model& model);
   /// After each coupling step of length dt (s).
   void after_step(const Model& model, double dt);
-  /// Close and publish all files (renamed from their temporary names).
-  void finish(const Model& model);
+  /// Close and publish all files (renamed from their temporary names). write_partial = false
+  /// (the run stops for a restart): the history's partial interval is left to the next run.
+  void finish(const Model& model, bool write_partial = true);
+  /// The history writer's accumulation ("history.*" entries), for a restart file; restore it
+  /// before the first after_step of a restarted run.
+  void save_state(StateBundle& state) const;
+  void restore_state(const StateBundle& state);
   /// Paths of the files written so far.
   const std::vector<std::string>& files() const { return files_; }
 

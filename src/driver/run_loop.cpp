@@ -11,8 +11,10 @@
 #include "core/calendar.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "driver/data_models.hpp"
 #include "driver/default_scene.hpp"
 #include "driver/output.hpp"
+#include "driver/restart_schedule.hpp"
 #include "model/model.hpp"
 
 namespace floes {
@@ -24,7 +26,9 @@ Schema build_schema() {
   s.add_double("run.coupling_interval", 3600.0, "s", 1e-9, {},
                "coupling interval: the thermodynamic step; dynamics sub-steps inside it");
   Model::declare_config(s);
+  DataModels::declare_config(s);
   declare_output_config(s);
+  declare_restart_config(s);
   return s;
 }
 
@@ -66,16 +70,22 @@ int run_scene(const Config& cfg, const RunOptions& opt) {
 
   const auto t_setup = Clock::now();
   Model model(cfg);
+  DataModels data(cfg, model.grid(), start, calendar);  // the driver's data atmosphere/ocean
   std::filesystem::create_directories(out_dir);
   OutputSchedule output(cfg, model, out_dir, start, calendar);
+  RestartSchedule restart(cfg, out_dir, start, calendar);
+  restart.begin(model, {[&](StateBundle& b) { output.save_state(b); },
+                        [&](const StateBundle& b) { output.restore_state(b); }});
+  const long first_step = restart.first_step(model, dt, nsteps);
   output.begin(model);
 
   const bool tty = opt.progress && isatty(STDERR_FILENO);
   const auto t0 = Clock::now();
   auto last_print = t0;
-  for (long step = 0; step < nsteps; ++step) {
+  for (long step = first_step; step < nsteps; ++step) {
     model.advance(dt);
     output.after_step(model, dt);
+    restart.after_step(model, model.time());
     const auto now = Clock::now();
     if (tty && (now - last_print > std::chrono::milliseconds(250) || step + 1 == nsteps)) {
       last_print = now;
@@ -88,7 +98,8 @@ int run_scene(const Config& cfg, const RunOptions& opt) {
     }
   }
   if (tty) std::fprintf(stderr, "\n");
-  output.finish(model);
+  restart.finish(model);
+  output.finish(model, !restart.wrote_at_end());
   const auto t1 = Clock::now();
   const double wall = std::chrono::duration<double>(t1 - t0).count();
   if (!opt.quiet) {
@@ -101,6 +112,7 @@ int run_scene(const Config& cfg, const RunOptions& opt) {
                 std::chrono::duration<double>(t0 - t_setup).count(), sypd,
                 wall > 0 ? st.element_substeps / wall : 0.0);
     for (const auto& f : output.files()) std::printf("floes: wrote %s\n", f.c_str());
+    for (const auto& f : restart.files()) std::printf("floes: wrote %s\n", f.c_str());
   }
   return 0;
 }

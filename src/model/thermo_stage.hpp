@@ -5,6 +5,7 @@
 // Owned and called by Model::advance; the physics lives in src/thermo.
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/calendar.hpp"
@@ -68,6 +69,23 @@ class ThermoStage {
     std::vector<double> melth, meltw, salt, swpen, lat, sen, lwup, evap, swnet, albedo;
   };
   const ElementFluxes& element_fluxes() const { return fluxes_; }
+
+  /// The state a later step depends on (slab SST and frazil per cell) and the last step's
+  /// element fluxes (read by the Export stage), for an exact restart.
+  struct State {
+    std::vector<double> sst, frazil;
+    ElementFluxes fluxes;
+  };
+  State state() const { return {sst_, frazil_, fluxes_}; }
+  void restore(State s) {
+    sst_ = std::move(s.sst);
+    frazil_ = std::move(s.frazil);
+    fluxes_ = std::move(s.fluxes);
+  }
+  /// The choices that fix the state's layout ("model/atmosphere/ocean"), for restart checks.
+  std::string layout() const {
+    return (kernel_ ? kernel_->name() : std::string("none")) + "/" + atmosphere_ + "/" + ocean_;
+  }
 
  private:
   void element_forcing(const ThermoInputs& in, const RemapWeights& w, const ElementStore& e);

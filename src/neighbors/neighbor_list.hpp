@@ -20,6 +20,7 @@
 //    the ElementStore through ElementStore::reorder and is returned to the caller.
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/domain.hpp"
@@ -60,6 +61,27 @@ class NeighborList {
   std::size_t builds() const { return builds_; }
   /// The permutation of the last build (new k = old perm[k]).
   const std::vector<std::size_t>& permutation() const { return perm_; }
+
+  /// Everything a later needs_rebuild/build depends on, for an exact restart: the pair list,
+  /// the build positions, the displacement bound and the counters.
+  struct State {
+    PairList pairs;
+    std::vector<double> x0, y0;
+    std::vector<std::size_t> perm;
+    double bound = 0.0;
+    std::size_t builds = 0;
+    bool built = false;
+  };
+  State state() const { return {pairs_, x0_, y0_, perm_, bound_, builds_, built_}; }
+  void restore(State s) {
+    pairs_ = std::move(s.pairs);
+    x0_ = std::move(s.x0);
+    y0_ = std::move(s.y0);
+    perm_ = std::move(s.perm);
+    bound_ = s.bound;
+    builds_ = s.builds;
+    built_ = s.built;
+  }
 
  private:
   double max_displacement2(const ElementStore& elements, const Domain& domain) const;

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
+#include <utility>
 #include <vector>
 
 #include "elements/element_store.hpp"
@@ -46,6 +47,23 @@ class PairHistory {
   const std::vector<PairKey>& keys() const { return keys_; }
   /// Number of pairs of the new list that were carried over from the previous list.
   std::size_t carried() const { return carried_; }
+
+  /// The whole matching state, for an exact restart.
+  struct State {
+    std::vector<PairKey> keys;
+    std::vector<char> flipped;
+    std::vector<std::uint32_t> sorted;
+    std::vector<std::int64_t> old_index;
+    std::size_t carried = 0;
+  };
+  State state() const { return {keys_, flipped_, sorted_, old_index_, carried_}; }
+  void restore(State s) {
+    keys_ = std::move(s.keys);
+    flipped_ = std::move(s.flipped);
+    sorted_ = std::move(s.sorted);
+    old_index_ = std::move(s.old_index);
+    carried_ = s.carried;
+  }
 
  private:
   void compute_keys(const ElementStore& elements, const PairList& pairs,

@@ -1,0 +1,406 @@
+// Model::save_state / Model::restore_state: the whole prognostic state for an exact restart
+// (issue 6 "Restart", VERIFICATION R1). A restarted run is constructed from the same
+// configuration as the run that wrote the state (so parameters derived at start, e.g. the
+// hooke damping from the initial mean mass, are the same) and then restore_state() replaces
+// every value a later step reads: the element store in its current order, the pair list with
+// its build positions and counters (so the next rebuild happens at the same sub-step and
+// reorders the same way), the contact history aligned with it, the per-element forcing of
+// the last step, the imports a host set, the walls, the thermodynamic and slab-ocean state,
+// the clock and the counters.
+#include <cstdio>
+#include <sstream>
+
+#include "contact/hooke.hpp"
+#include "core/error.hpp"
+#include "model/coupling_fields.hpp"
+#include "model/model.hpp"
+
+namespace floes {
+
+namespace {
+
+/// Bump when the names or meaning of the saved entries change.
+constexpr std::int64_t kRestartFormat = 1;
+
+std::string g17(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+template <class T>
+std::vector<std::int64_t> to_int64(const std::vector<T>& v) {
+  return std::vector<std::int64_t>(v.begin(), v.end());
+}
+
+/// Reads entries of a bundle, every failure a floes::Error naming the entry.
+class BundleReader {
+ public:
+  explicit BundleReader(const StateBundle& s) : s_(s) {}
+
+  const std::vector<double>& reals(const std::string& name) const {
+    const auto it = s_.reals.find(name);
+    if (it == s_.reals.end()) missing(name);
+    return it->second;
+  }
+  const std::vector<std::int64_t>& integers(const std::string& name) const {
+    const auto it = s_.integers.find(name);
+    if (it == s_.integers.end()) missing(name);
+    return it->second;
+  }
+  bool has_reals(const std::string& name) const { return s_.reals.count(name) > 0; }
+  /// An array that must have `n` entries.
+  const std::vector<double>& reals(const std::string& name, std::size_t n) const {
+    const auto& v = reals(name);
+    if (v.size() != n) wrong_size(name, v.size(), n);
+    return v;
+  }
+  const std::vector<std::int64_t>& integers(const std::string& name, std::size_t n) const {
+    const auto& v = integers(name);
+    if (v.size() != n) wrong_size(name, v.size(), n);
+    return v;
+  }
+  /// An array of 0 entries (not in use) or n.
+  const std::vector<double>& reals_0_or(const std::string& name, std::size_t n) const {
+    const auto& v = reals(name);
+    if (!v.empty() && v.size() != n) wrong_size(name, v.size(), n);
+    return v;
+  }
+  double real(const std::string& name) const { return reals(name, 1)[0]; }
+  std::int64_t integer(const std::string& name) const { return integers(name, 1)[0]; }
+  const std::string& text(const std::string& name) const {
+    const auto it = s_.texts.find(name);
+    if (it == s_.texts.end()) missing(name);
+    return it->second;
+  }
+
+ private:
+  [[noreturn]] static void missing(const std::string& name) {
+    throw Error("restart state has no entry '" + name +
+                "'; it was not written by this version of floes for this configuration");
+  }
+  [[noreturn]] static void wrong_size(const std::string& name, std::size_t got, std::size_t want) {
+    throw Error("restart entry '" + name + "' has " + std::to_string(got) + " values, expected " +
+                std::to_string(want) + "; the state does not fit this configuration");
+  }
+  const StateBundle& s_;
+};
+
+}  // namespace
+
+namespace {
+
+/// The choices that fix the layout of the state; a restart must match them exactly.
+std::string layout_fingerprint(const Grid& grid, const Domain& d, const ContactModel* contact,
+                               bool neighbors, const ThermoStage& thermo, bool coupled,
+                               bool dynamics, std::size_t walls) {
+  std::ostringstream s;
+  s << "grid=" << grid.nx() << "x" << grid.ny() << ";domain=" << g17(d.xmin) << ","
+    << g17(d.xmax) << "," << g17(d.ymin) << "," << g17(d.ymax)
+    << ";periodic=" << (d.periodic_x ? "x" : "") << (d.periodic_y ? "y" : "")
+    << ";contact=" << (contact ? std::string(contact->name()) : std::string("none"))
+    << ";neighbors=" << (neighbors ? 1 : 0) << ";thermo=" << thermo.layout()
+    << ";forcing=" << (coupled ? "coupled" : "analytic") << ";dynamics=" << (dynamics ? 1 : 0)
+    << ";walls=" << walls;
+  return s.str();
+}
+
+const char* const kFluxNames[] = {"melth", "meltw", "salt",  "swpen", "lat",
+                                  "sen",   "lwup",  "evap",  "swnet", "albedo"};
+
+std::vector<std::vector<double>*> flux_arrays(ThermoStage::ElementFluxes& f) {
+  return {&f.melth, &f.meltw, &f.salt, &f.swpen, &f.lat,
+          &f.sen,   &f.lwup,  &f.evap, &f.swnet, &f.albedo};
+}
+
+}  // namespace
+
+void Model::save_state(StateBundle& s) const {
+  s.texts["floes_version"] = FLOES_VERSION;
+  s.texts["layout"] = layout_fingerprint(grid_, domain_, contact_.get(), neighbors_ != nullptr,
+                                         *thermo_, coupled_, dynamics_on_, walls_.size());
+  s.integers["restart_format"] = {kRestartFormat};
+
+  // Clock and counters.
+  s.reals["model.time"] = {time_};
+  s.integers["model.needs_rebuild"] = {needs_rebuild_ ? 1 : 0};
+  s.integers["model.stats.coupling_steps"] = {stats_.coupling_steps};
+  s.integers["model.stats.substeps"] = {stats_.substeps};
+  s.integers["model.stats.neighbor_builds"] = {stats_.neighbor_builds};
+  s.integers["model.stats.last_substeps"] = {stats_.last_substeps};
+  s.reals["model.stats.element_substeps"] = {stats_.element_substeps};
+  s.reals["model.stats.last_dt_stable"] = {stats_.last_dt_stable};
+  std::vector<std::int64_t> stages;
+  for (Stage st : stages_) stages.push_back(static_cast<std::int64_t>(st));
+  s.integers["model.stages"] = stages;
+
+  // Elements, every field in the store's current order.
+  for (int f = 0; f < kFieldCount; ++f) {
+    s.reals["element." + std::string(field_name(static_cast<Field>(f)))] =
+        elements_.field(static_cast<Field>(f));
+  }
+  s.integers["element.kind"] = to_int64(elements_.kind);
+  s.integers["element.id"] = elements_.id;
+  s.integers["element.next_id"] = {elements_.next_id()};
+  const MassParams& mp = elements_.mass_params();
+  s.reals["element.mass_params"] = {mp.rho_ice, mp.rho_snow, mp.h_min};
+
+  // Per-element forcing of the last coupling step.
+  s.reals["forcing.uw"] = uw_;
+  s.reals["forcing.vw"] = vw_;
+  s.reals["forcing.coriolis"] = coriolis_;
+  s.reals["forcing.fext_x"] = fext_x_;
+  s.reals["forcing.fext_y"] = fext_y_;
+  s.integers["forcing.mobile"] = to_int64(mobile_);
+  s.reals["forcing.kick_fx"] = kick_fx_;
+  s.reals["forcing.kick_fy"] = kick_fy_;
+  s.reals["forcing.tau_air_x"] = tau_air_x_;
+  s.reals["forcing.tau_air_y"] = tau_air_y_;
+  s.reals["forcing.tau_ocean_x"] = tau_ocean_x_;
+  s.reals["forcing.tau_ocean_y"] = tau_ocean_y_;
+
+  // Coupling fields on the grid: a host need not set every import again.
+  const auto& imp = import_field_info();
+  for (std::size_t k = 0; k < imp.size(); ++k) s.reals["import." + imp[k].name] = imports_[k];
+  s.integers["import.set"] = to_int64(imports_set_);
+  const auto& exp = export_field_info();
+  for (std::size_t k = 0; k < exp.size(); ++k) s.reals["export." + exp[k].name] = exports_[k];
+
+  // Walls.
+  std::vector<double> wp, wv, wfx, wfy;
+  for (const Wall& w : walls_) {
+    wp.push_back(w.position);
+    wv.push_back(w.velocity);
+    wfx.push_back(w.force_x);
+    wfy.push_back(w.force_y);
+  }
+  s.reals["wall.position"] = wp;
+  s.reals["wall.velocity"] = wv;
+  s.reals["wall.force_x"] = wfx;
+  s.reals["wall.force_y"] = wfy;
+
+  // Neighbor list: pairs, build positions, bound and counters.
+  if (neighbors_) {
+    const NeighborList::State n = neighbors_->state();
+    s.integers["neighbors.i"] = to_int64(n.pairs.i);
+    s.integers["neighbors.j"] = to_int64(n.pairs.j);
+    s.reals["neighbors.shift_x"] = n.pairs.shift_x;
+    s.reals["neighbors.shift_y"] = n.pairs.shift_y;
+    s.integers["neighbors.shifted_begin"] = {static_cast<std::int64_t>(n.pairs.shifted_begin)};
+    s.reals["neighbors.x0"] = n.x0;
+    s.reals["neighbors.y0"] = n.y0;
+    s.integers["neighbors.perm"] = to_int64(n.perm);
+    s.reals["neighbors.bound"] = {n.bound};
+    s.integers["neighbors.builds"] = {static_cast<std::int64_t>(n.builds)};
+    s.integers["neighbors.built"] = {n.built ? 1 : 0};
+  }
+
+  // Contact history.
+  if (contact_) {
+    if (const auto* h = dynamic_cast<const HookeContact*>(contact_.get())) {
+      const HookeContact::State c = h->state();
+      s.integers["contact.tracking"] = {c.tracking ? 1 : 0};
+      s.reals["contact.spring_x"] = c.xi_x;
+      s.reals["contact.spring_y"] = c.xi_y;
+      s.reals["contact.m_eff"] = c.m_eff;
+      std::vector<std::int64_t> lo, hi;
+      for (const PairKey& k : c.history.keys) lo.push_back(k.lo), hi.push_back(k.hi);
+      s.integers["contact.history.lo"] = lo;
+      s.integers["contact.history.hi"] = hi;
+      s.integers["contact.history.flipped"] = to_int64(c.history.flipped);
+      s.integers["contact.history.sorted"] = to_int64(c.history.sorted);
+      s.integers["contact.history.old_index"] = c.history.old_index;
+      s.integers["contact.history.carried"] = {static_cast<std::int64_t>(c.history.carried)};
+    } else {
+      throw Error("restart: contact model '" + std::string(contact_->name()) +
+                  "' cannot save its state yet");
+    }
+  }
+
+  // Thermodynamics and slab ocean.
+  ThermoStage::State t = thermo_->state();
+  s.reals["thermo.sst"] = t.sst;
+  s.reals["thermo.frazil"] = t.frazil;
+  const auto fl = flux_arrays(t.fluxes);
+  for (std::size_t k = 0; k < fl.size(); ++k) s.reals[std::string("thermo.flux.") + kFluxNames[k]] = *fl[k];
+}
+
+void Model::restore_state(const StateBundle& s) {
+  const BundleReader r(s);
+  // Version and layout first: a clear error before anything is read.
+  if (s.texts.count("floes_version") == 0 || s.integers.count("restart_format") == 0) {
+    throw Error("the state is not a floes restart (no floes_version / restart_format)");
+  }
+  if (r.integer("restart_format") != kRestartFormat || r.text("floes_version") != FLOES_VERSION) {
+    throw Error("restart written by floes " + r.text("floes_version") + " (restart format " +
+                std::to_string(r.integer("restart_format")) + "), this is floes " +
+                FLOES_VERSION + " (format " + std::to_string(kRestartFormat) +
+                "): an exact restart needs the same version; start the run again from its "
+                "initial state");
+  }
+  const std::string layout = layout_fingerprint(grid_, domain_, contact_.get(),
+                                                neighbors_ != nullptr, *thermo_, coupled_,
+                                                dynamics_on_, walls_.size());
+  if (r.text("layout") != layout) {
+    throw Error("restart written for a different configuration: it has '" + r.text("layout") +
+                "', this configuration gives '" + layout +
+                "'; the grid (grid.*), domain.periodic_*, contact.model, thermo.model / "
+                "thermo.atmosphere / thermo.ocean, forcing.source, dynamics.enabled and the "
+                "walls must be those of the run that wrote it");
+  }
+
+  // Read everything into a fresh store first, so a bad entry leaves the model untouched.
+  const std::size_t n = r.integers("element.id").size();
+  const std::size_t nc = grid_.size();
+  ElementStore e;
+  for (int f = 0; f < kFieldCount; ++f) {
+    e.field(static_cast<Field>(f)) =
+        r.reals("element." + std::string(field_name(static_cast<Field>(f))), n);
+  }
+  for (std::int64_t k : r.integers("element.kind", n)) {
+    if (k != 0 && k != 1) throw Error("restart entry 'element.kind' holds " + std::to_string(k));
+    e.kind.push_back(static_cast<std::uint8_t>(k));
+  }
+  e.id = r.integers("element.id", n);
+  e.set_next_id(r.integer("element.next_id"));
+  const auto& mpv = r.reals("element.mass_params", 3);
+  MassParams mp;
+  mp.rho_ice = mpv[0];
+  mp.rho_snow = mpv[1];
+  mp.h_min = mpv[2];
+  e.set_mass_params(mp);
+
+  const auto& imp = import_field_info();
+  std::vector<std::vector<double>> imports(imp.size());
+  for (std::size_t k = 0; k < imp.size(); ++k) imports[k] = r.reals("import." + imp[k].name, nc);
+  const auto& set = r.integers("import.set", imp.size());
+  const auto& exp = export_field_info();
+  std::vector<std::vector<double>> exports(exp.size());
+  for (std::size_t k = 0; k < exp.size(); ++k) exports[k] = r.reals("export." + exp[k].name, nc);
+
+  const std::size_t nw = walls_.size();
+  const auto& wp = r.reals("wall.position", nw);
+  const auto& wv = r.reals("wall.velocity", nw);
+  const auto& wfx = r.reals("wall.force_x", nw);
+  const auto& wfy = r.reals("wall.force_y", nw);
+
+  NeighborList::State ns;
+  if (neighbors_) {
+    const auto& pi = r.integers("neighbors.i");
+    const auto& pj = r.integers("neighbors.j", pi.size());
+    for (std::size_t k = 0; k < pi.size(); ++k) {
+      if (pi[k] < 0 || pj[k] < 0 || static_cast<std::size_t>(pi[k]) >= n ||
+          static_cast<std::size_t>(pj[k]) >= n) {
+        throw Error("restart entry 'neighbors.i/j' refers to an element beyond the " +
+                    std::to_string(n) + " of 'element.id'");
+      }
+    }
+    ns.pairs.i.assign(pi.begin(), pi.end());
+    ns.pairs.j.assign(pj.begin(), pj.end());
+    ns.pairs.shift_x = r.reals_0_or("neighbors.shift_x", pi.size());
+    ns.pairs.shift_y = r.reals("neighbors.shift_y", ns.pairs.shift_x.size());
+    ns.pairs.shifted_begin = static_cast<std::size_t>(r.integer("neighbors.shifted_begin"));
+    ns.x0 = r.reals("neighbors.x0");
+    ns.y0 = r.reals("neighbors.y0", ns.x0.size());
+    const auto& perm = r.integers("neighbors.perm");
+    ns.perm.assign(perm.begin(), perm.end());
+    ns.bound = r.real("neighbors.bound");
+    ns.builds = static_cast<std::size_t>(r.integer("neighbors.builds"));
+    ns.built = r.integer("neighbors.built") != 0;
+  }
+
+  HookeContact::State hs;
+  auto* hooke = dynamic_cast<HookeContact*>(contact_.get());
+  if (contact_ && !hooke) {
+    throw Error("restart: contact model '" + std::string(contact_->name()) +
+                "' cannot restore its state yet");
+  }
+  if (hooke) {
+    const std::size_t np = ns.pairs.size();
+    hs.tracking = r.integer("contact.tracking") != 0;
+    hs.xi_x = r.reals_0_or("contact.spring_x", np);
+    hs.xi_y = r.reals("contact.spring_y", hs.xi_x.size());
+    hs.m_eff = r.reals_0_or("contact.m_eff", np);
+    const auto& lo = r.integers("contact.history.lo");
+    const auto& hi = r.integers("contact.history.hi", lo.size());
+    for (std::size_t k = 0; k < lo.size(); ++k) hs.history.keys.push_back(PairKey{lo[k], hi[k]});
+    const auto& fl = r.integers("contact.history.flipped", lo.size());
+    hs.history.flipped.assign(fl.begin(), fl.end());
+    const auto& so = r.integers("contact.history.sorted", lo.size());
+    for (std::int64_t k : so) {
+      if (k < 0 || static_cast<std::size_t>(k) >= lo.size()) {
+        throw Error("restart entry 'contact.history.sorted' is out of range");
+      }
+      hs.history.sorted.push_back(static_cast<std::uint32_t>(k));
+    }
+    hs.history.old_index = r.integers("contact.history.old_index");
+    hs.history.carried = static_cast<std::size_t>(r.integer("contact.history.carried"));
+  }
+
+  ThermoStage::State ts;
+  ts.sst = r.reals("thermo.sst", nc);
+  ts.frazil = r.reals("thermo.frazil", nc);
+  {
+    const auto fl = flux_arrays(ts.fluxes);
+    for (std::size_t k = 0; k < fl.size(); ++k) {
+      *fl[k] = r.reals_0_or(std::string("thermo.flux.") + kFluxNames[k], n);
+    }
+  }
+
+  std::vector<std::uint8_t> mobile;
+  for (std::int64_t v : r.integers("forcing.mobile")) mobile.push_back(static_cast<std::uint8_t>(v));
+  if (!mobile.empty() && mobile.size() != n) {
+    throw Error("restart entry 'forcing.mobile' has " + std::to_string(mobile.size()) +
+                " values, expected 0 or " + std::to_string(n));
+  }
+  std::vector<Stage> stages;
+  for (std::int64_t v : r.integers("model.stages")) {
+    if (v < 0 || v > static_cast<std::int64_t>(Stage::Export)) {
+      throw Error("restart entry 'model.stages' holds " + std::to_string(v));
+    }
+    stages.push_back(static_cast<Stage>(v));
+  }
+  ModelStats st;
+  st.coupling_steps = r.integer("model.stats.coupling_steps");
+  st.substeps = r.integer("model.stats.substeps");
+  st.neighbor_builds = r.integer("model.stats.neighbor_builds");
+  st.last_substeps = static_cast<int>(r.integer("model.stats.last_substeps"));
+  st.element_substeps = r.real("model.stats.element_substeps");
+  st.last_dt_stable = r.real("model.stats.last_dt_stable");
+
+  // Everything read and checked: replace the state.
+  uw_ = r.reals_0_or("forcing.uw", n);
+  vw_ = r.reals_0_or("forcing.vw", n);
+  coriolis_ = r.reals_0_or("forcing.coriolis", n);
+  fext_x_ = r.reals_0_or("forcing.fext_x", n);
+  fext_y_ = r.reals_0_or("forcing.fext_y", n);
+  kick_fx_ = r.reals("forcing.kick_fx");
+  kick_fy_ = r.reals("forcing.kick_fy");
+  tau_air_x_ = r.reals_0_or("forcing.tau_air_x", n);
+  tau_air_y_ = r.reals_0_or("forcing.tau_air_y", n);
+  tau_ocean_x_ = r.reals_0_or("forcing.tau_ocean_x", n);
+  tau_ocean_y_ = r.reals_0_or("forcing.tau_ocean_y", n);
+  mobile_ = std::move(mobile);
+  elements_ = std::move(e);
+  imports_ = std::move(imports);
+  imports_set_.assign(set.begin(), set.end());
+  for (std::size_t k = 0; k < nw; ++k) {
+    walls_[k].position = wp[k];
+    walls_[k].velocity = wv[k];
+    walls_[k].force_x = wfx[k];
+    walls_[k].force_y = wfy[k];
+  }
+  if (neighbors_) neighbors_->restore(std::move(ns));
+  if (hooke) hooke->restore(std::move(hs));
+  thermo_->restore(std::move(ts));
+  time_ = r.real("model.time");
+  needs_rebuild_ = r.integer("model.needs_rebuild") != 0;
+  stats_ = st;
+  stages_ = std::move(stages);
+  // Remap weights and the gridded ice state are functions of the elements: rebuild them as
+  // the last Remap stage did, then put back the exports exactly as saved.
+  remap_and_export();
+  exports_ = std::move(exports);
+}
+
+}  // namespace floes
