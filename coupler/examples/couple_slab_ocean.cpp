@@ -65,10 +65,11 @@ int main(int argc, char** argv) {
 
     double ice_area = 0;
     for (std::size_t c = 0; c < area.size(); ++c) ice_area += ifrac[c] * area[c];
-    std::printf("floes_couple_cxx: %ld coupling steps of %g s to t = %g s; ice area %.6g km2, "
-                "heat from ice %.6g J, fresh water from ice %.6g kg\n",
-                nsteps, dt, ice.get_current_time(), ice_area * 1e-6, ocean.heat_from_ice,
-                ocean.water_from_ice);
+    std::printf(
+        "floes_couple_cxx: %ld coupling steps of %g s to t = %g s; ice area %.6g km2, "
+        "heat from ice %.6g J, fresh water from ice %.6g kg\n",
+        nsteps, dt, ice.get_current_time(), ice_area * 1e-6, ocean.heat_from_ice,
+        ocean.water_from_ice);
 
     if (argc > 2) {
       std::FILE* out = std::fopen(argv[2], "w");

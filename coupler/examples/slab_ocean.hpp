@@ -26,28 +26,28 @@
 namespace floes::examples {
 
 struct SlabOceanParams {
-  double depth = 30.0;               // m, mixed-layer depth H
-  double rho_water = 1026.0;         // kg m-3
-  double cp_water = 4218.0;          // J kg-1 K-1
-  double open_water_flux = -20.0;    // W m-2, Q_ow, net heat into the ocean over open water
-  double damping_time = 172800.0;    // s, t_damp of the currents towards the background
-  double background_speed = 0.1;     // m s-1, U_bg
-  double initial_sst = 271.45;       // K
-  double initial_sss = 34.0;         // psu
-  double wind_u = 10.0;              // m s-1, W_u
-  double wind_v = 4.0;               // m s-1, W_v
-  double wind_ramp = 43200.0;        // s, t_ramp
+  double depth = 30.0;             // m, mixed-layer depth H
+  double rho_water = 1026.0;       // kg m-3
+  double cp_water = 4218.0;        // J kg-1 K-1
+  double open_water_flux = -20.0;  // W m-2, Q_ow, net heat into the ocean over open water
+  double damping_time = 172800.0;  // s, t_damp of the currents towards the background
+  double background_speed = 0.1;   // m s-1, U_bg
+  double initial_sst = 271.45;     // K
+  double initial_sss = 34.0;       // psu
+  double wind_u = 10.0;            // m s-1, W_u
+  double wind_v = 4.0;             // m s-1, W_v
+  double wind_ramp = 43200.0;      // s, t_ramp
 };
 
 struct SlabOcean {
   int nx = 0, ny = 0;
-  std::vector<int> mask;             // 1 ocean, 0 land
-  std::vector<double> area;          // m2
-  std::vector<double> xc, yc;        // m, cell centres (nx, ny)
+  std::vector<int> mask;       // 1 ocean, 0 land
+  std::vector<double> area;    // m2
+  std::vector<double> xc, yc;  // m, cell centres (nx, ny)
   std::vector<double> sst, sss, u, v, u_bg, v_bg;
-  std::vector<double> sa_u, sa_v;    // data winds, m s-1
-  double heat_from_ice = 0;          // J, sum over steps and cells of a (F_melth + F_swpen) A dt
-  double water_from_ice = 0;         // kg, sum of a F_meltw A dt
+  std::vector<double> sa_u, sa_v;  // data winds, m s-1
+  double heat_from_ice = 0;        // J, sum over steps and cells of a (F_melth + F_swpen) A dt
+  double water_from_ice = 0;       // kg, sum of a F_meltw A dt
 };
 
 inline SlabOcean make_slab_ocean(const SlabOceanParams& p, int nx, int ny,
@@ -140,8 +140,8 @@ inline void write_bits(std::FILE* out, const char* name, const double* v, std::s
 /// The exports every host writes at the end, in this order, then the ocean state.
 inline const std::vector<std::string>& compared_exports() {
   static const std::vector<std::string> names = {
-      "Si_ifrac",   "Si_vice",    "Si_vsno",    "Si_t",       "Faii_taux", "Faii_tauy",
-      "Fioi_taux",  "Fioi_tauy",  "Fioi_melth", "Fioi_swpen", "Fioi_meltw", "Fioi_salt"};
+      "Si_ifrac",  "Si_vice",   "Si_vsno",    "Si_t",       "Faii_taux",  "Faii_tauy",
+      "Fioi_taux", "Fioi_tauy", "Fioi_melth", "Fioi_swpen", "Fioi_meltw", "Fioi_salt"};
   return names;
 }
 

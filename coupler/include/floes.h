@@ -32,14 +32,15 @@ extern "C" {
 
 /* Error codes. */
 #define FLOES_OK 0
-#define FLOES_ERROR 1             /* a floes error not covered below */
-#define FLOES_ECONFIG 2           /* the config file: unknown key, bad value, wrong units */
-#define FLOES_EINPUT 3            /* an input file is missing or malformed */
-#define FLOES_EINSTABILITY 4      /* the model state became unphysical; the run must stop */
-#define FLOES_EARGUMENT 5         /* bad argument: null pointer, unknown name, index, grid,
-                                     time, buffer too short */
-#define FLOES_ESTATE 6            /* not initialized, or already initialized */
-#define FLOES_EINTERNAL 7         /* an unexpected failure inside floes (please report) */
+#define FLOES_ERROR 1        /* a floes error not covered below */
+#define FLOES_ECONFIG 2      /* the config file: unknown key, bad value, wrong units */
+#define FLOES_EINPUT 3       /* an input file is missing or malformed */
+#define FLOES_EINSTABILITY 4 /* the model state became unphysical; the run must stop */
+#define FLOES_EARGUMENT                                                             \
+  5                       /* bad argument: null pointer, unknown name, index, grid, \
+                             time, buffer too short */
+#define FLOES_ESTATE 6    /* not initialized, or already initialized */
+#define FLOES_EINTERNAL 7 /* an unexpected failure inside floes (please report) */
 
 /* Longest name, units or type string returned, including the terminating NUL. */
 #define FLOES_MAX_NAME 256

@@ -54,8 +54,8 @@ std::string name_list(const std::vector<CouplingFieldInfo>& info) {
       if (d < best_d) best_d = d, best = f.name;
     }
   }
-  std::string msg = std::string("floes BMI ") + function + ": '" + name +
-                    "' is not a floes variable";
+  std::string msg =
+      std::string("floes BMI ") + function + ": '" + name + "' is not a floes variable";
   if (!best.empty()) msg += " (did you mean '" + best + "'?)";
   msg += "; input variables: " + name_list(import_field_info()) +
          "; output variables: " + name_list(export_field_info());
@@ -78,7 +78,7 @@ Bmi::~Bmi() = default;
 void Bmi::initialize(const std::string& config_file) {
   if (model_) {
     throw StateError("floes BMI initialize('" + config_file +
-                "'): already initialized; call finalize() first");
+                     "'): already initialized; call finalize() first");
   }
   auto schema = std::make_unique<Schema>(build_schema());
   auto config = std::make_unique<Config>(Config::from_file(*schema, config_file));
@@ -88,7 +88,8 @@ void Bmi::initialize(const std::string& config_file) {
 
 void Bmi::initialize_from_yaml(const std::string& yaml, const std::string& source) {
   if (model_) {
-    throw StateError("floes BMI initialize(" + source + "): already initialized; call finalize() first");
+    throw StateError("floes BMI initialize(" + source +
+                     "): already initialized; call finalize() first");
   }
   auto schema = std::make_unique<Schema>(build_schema());
   auto config = std::make_unique<Config>(Config::from_yaml(*schema, yaml, source));
@@ -123,18 +124,21 @@ void Bmi::update_until(double time) {
   const double n = std::round(n_real);
   const double tol = 1e-9 * std::max(1.0, std::fabs(n_real));
   if (!std::isfinite(time) || n_real < -tol) {
-    throw ArgumentError("floes BMI update_until(" + format_seconds(time) +
-                "): the time is before the current time " + format_seconds(now) +
-                "; floes only steps forward, by whole coupling intervals (run.coupling_interval"
-                " = " + format_seconds(dt_) + ")");
+    throw ArgumentError(
+        "floes BMI update_until(" + format_seconds(time) +
+        "): the time is before the current time " + format_seconds(now) +
+        "; floes only steps forward, by whole coupling intervals (run.coupling_interval"
+        " = " +
+        format_seconds(dt_) + ")");
   }
   if (std::fabs(n_real - n) > tol) {
     const double below = now + std::floor(n_real) * dt_, above = now + std::ceil(n_real) * dt_;
-    throw ArgumentError("floes BMI update_until(" + format_seconds(time) +
-                "): the time must be a whole number of coupling intervals (run.coupling_interval"
-                " = " + format_seconds(dt_) + ") after the current time " + format_seconds(now) +
-                "; the nearest such times are " + format_seconds(below) + " and " +
-                format_seconds(above));
+    throw ArgumentError(
+        "floes BMI update_until(" + format_seconds(time) +
+        "): the time must be a whole number of coupling intervals (run.coupling_interval"
+        " = " +
+        format_seconds(dt_) + ") after the current time " + format_seconds(now) +
+        "; the nearest such times are " + format_seconds(below) + " and " + format_seconds(above));
   }
   for (long k = 0; k < static_cast<long>(n); ++k) update();
 }
@@ -150,13 +154,17 @@ void Bmi::finalize() {
 const Model& Bmi::checked_model(const char* function) const {
   if (!model_) {
     throw StateError(std::string("floes BMI ") + function +
-                ": the model is not initialized; call initialize(config_file) first");
+                     ": the model is not initialized; call initialize(config_file) first");
   }
   return *model_;
 }
 
-const Model& Bmi::model() const { return checked_model("model"); }
-Model& Bmi::model() { return const_cast<Model&>(checked_model("model")); }
+const Model& Bmi::model() const {
+  return checked_model("model");
+}
+Model& Bmi::model() {
+  return const_cast<Model&>(checked_model("model"));
+}
 const Config& Bmi::config() const {
   checked_model("config");
   return *config_;
@@ -164,9 +172,15 @@ const Config& Bmi::config() const {
 
 // ---- Model and variable information -----------------------------------------------------
 
-std::string Bmi::get_component_name() const { return kComponentName; }
-int Bmi::get_input_item_count() const { return static_cast<int>(import_field_info().size()); }
-int Bmi::get_output_item_count() const { return static_cast<int>(export_field_info().size()); }
+std::string Bmi::get_component_name() const {
+  return kComponentName;
+}
+int Bmi::get_input_item_count() const {
+  return static_cast<int>(import_field_info().size());
+}
+int Bmi::get_output_item_count() const {
+  return static_cast<int>(export_field_info().size());
+}
 
 std::vector<std::string> Bmi::get_input_var_names() const {
   std::vector<std::string> v;
@@ -219,7 +233,9 @@ double Bmi::get_end_time() const {
   checked_model("get_end_time");
   return end_time_;
 }
-std::string Bmi::get_time_units() const { return "s"; }
+std::string Bmi::get_time_units() const {
+  return "s";
+}
 double Bmi::get_time_step() const {
   checked_model("get_time_step");
   return dt_;
@@ -246,8 +262,8 @@ std::vector<double>& Bmi::find_input(const std::string& name, const char* functi
   if (find_import_field(name)) return m.import_field(name);
   if (find_export_field(name)) {
     throw ArgumentError(std::string("floes BMI ") + function + ": '" + name +
-                "' is an output variable of floes and cannot be set; input variables: " +
-                name_list(import_field_info()));
+                        "' is an output variable of floes and cannot be set; input variables: " +
+                        name_list(import_field_info()));
   }
   unknown_variable(name, function);
 }
@@ -256,18 +272,19 @@ void Bmi::check_indices(const std::string& name, const char* function, const int
                         int count) const {
   if (count < 0) {
     throw ArgumentError(std::string("floes BMI ") + function + "('" + name + "'): negative count " +
-                std::to_string(count));
+                        std::to_string(count));
   }
   if (count > 0 && !inds) {
-    throw ArgumentError(std::string("floes BMI ") + function + "('" + name + "'): null index array");
+    throw ArgumentError(std::string("floes BMI ") + function + "('" + name +
+                        "'): null index array");
   }
   const int n = get_grid_size(0);
   for (int k = 0; k < count; ++k) {
     if (inds[k] < 0 || inds[k] >= n) {
       throw ArgumentError(std::string("floes BMI ") + function + "('" + name + "'): index " +
-                  std::to_string(inds[k]) + " (entry " + std::to_string(k) +
-                  ") is outside the grid, 0 .. " + std::to_string(n - 1) +
-                  " (index j * nx + i)");
+                          std::to_string(inds[k]) + " (entry " + std::to_string(k) +
+                          ") is outside the grid, 0 .. " + std::to_string(n - 1) +
+                          " (index j * nx + i)");
     }
   }
 }
@@ -310,7 +327,7 @@ void Bmi::check_grid(int grid, const char* function) const {
   checked_model(function);
   if (grid != 0) {
     throw ArgumentError(std::string("floes BMI ") + function + ": grid " + std::to_string(grid) +
-                " does not exist; floes has one grid, 0 (every variable is on it)");
+                        " does not exist; floes has one grid, 0 (every variable is on it)");
   }
 }
 
@@ -335,8 +352,9 @@ void Bmi::get_grid_spacing(int grid, double* spacing) const {
   check_grid(grid, "get_grid_spacing");
   const Grid& g = model_->grid();
   if (!g.is_uniform()) {
-    throw ArgumentError("floes BMI get_grid_spacing: the grid is 'rectilinear' (cell sizes vary); use "
-                "get_grid_x and get_grid_y for the cell-centre coordinates");
+    throw ArgumentError(
+        "floes BMI get_grid_spacing: the grid is 'rectilinear' (cell sizes vary); use "
+        "get_grid_x and get_grid_y for the cell-centre coordinates");
   }
   spacing[0] = g.dy(0);
   spacing[1] = g.dx(0);
@@ -345,8 +363,9 @@ void Bmi::get_grid_origin(int grid, double* origin) const {
   check_grid(grid, "get_grid_origin");
   const Grid& g = model_->grid();
   if (!g.is_uniform()) {
-    throw ArgumentError("floes BMI get_grid_origin: the grid is 'rectilinear' (cell sizes vary); use "
-                "get_grid_x and get_grid_y for the cell-centre coordinates");
+    throw ArgumentError(
+        "floes BMI get_grid_origin: the grid is 'rectilinear' (cell sizes vary); use "
+        "get_grid_x and get_grid_y for the cell-centre coordinates");
   }
   origin[0] = g.yc(0);
   origin[1] = g.xc(0);
@@ -382,9 +401,10 @@ int Bmi::get_grid_face_count(int grid) const {
 
 namespace {
 [[noreturn]] void structured_only(const char* function) {
-  throw ArgumentError(std::string("floes BMI ") + function +
-              ": connectivity is given only for unstructured grids; floes' grid is structured "
-              "(use get_grid_shape and get_grid_x / get_grid_y)");
+  throw ArgumentError(
+      std::string("floes BMI ") + function +
+      ": connectivity is given only for unstructured grids; floes' grid is structured "
+      "(use get_grid_shape and get_grid_x / get_grid_y)");
 }
 }  // namespace
 

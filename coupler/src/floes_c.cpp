@@ -1,7 +1,5 @@
 // The C interface (floes.h) over floes::Bmi: every entry point catches every exception and
 // turns it into an error code plus the message of floes_last_error.
-#include "floes.h"
-
 #include <cstring>
 #include <exception>
 #include <new>
@@ -9,6 +7,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "floes.h"
 #include "floes/bmi.hpp"
 
 struct floes_t {
@@ -104,11 +103,17 @@ std::string indexed_name(const std::vector<std::string>& names, int index, const
 
 extern "C" {
 
-floes_t* floes_create(void) { return new (std::nothrow) floes_t; }
+floes_t* floes_create(void) {
+  return new (std::nothrow) floes_t;
+}
 
-void floes_destroy(floes_t* h) { delete h; }
+void floes_destroy(floes_t* h) {
+  delete h;
+}
 
-const char* floes_last_error(const floes_t* h) { return h ? h->error.c_str() : kNullHandle; }
+const char* floes_last_error(const floes_t* h) {
+  return h ? h->error.c_str() : kNullHandle;
+}
 
 int floes_set_error(floes_t* h, int code, const char* message) {
   if (!h) return code;
@@ -199,13 +204,14 @@ int floes_get_var_grid(floes_t* h, const char* name, int* grid) {
 
 int floes_get_var_type(floes_t* h, const char* name, char* type, int len) {
   const char* fn = "floes_get_var_type";
-  return guarded(h, fn, [&] { return copy_out(h->bmi.get_var_type(name_arg(name, fn)), type, len, fn); });
+  return guarded(h, fn,
+                 [&] { return copy_out(h->bmi.get_var_type(name_arg(name, fn)), type, len, fn); });
 }
 
 int floes_get_var_units(floes_t* h, const char* name, char* units, int len) {
   const char* fn = "floes_get_var_units";
-  return guarded(h, fn,
-                 [&] { return copy_out(h->bmi.get_var_units(name_arg(name, fn)), units, len, fn); });
+  return guarded(
+      h, fn, [&] { return copy_out(h->bmi.get_var_units(name_arg(name, fn)), units, len, fn); });
 }
 
 int floes_get_var_itemsize(floes_t* h, const char* name, int* size) {
@@ -237,13 +243,13 @@ int floes_get_var_location(floes_t* h, const char* name, char* location, int len
 
 // ---- Time -------------------------------------------------------------------------------
 
-#define FLOES_TIME_GETTER(cname, method)               \
-  int cname(floes_t* h, double* time) {                \
-    return guarded(h, #cname, [&] {                    \
-      need(time, #cname, "time");                      \
-      *time = h->bmi.method();                         \
-      return FLOES_OK;                                 \
-    });                                                \
+#define FLOES_TIME_GETTER(cname, method) \
+  int cname(floes_t* h, double* time) {  \
+    return guarded(h, #cname, [&] {      \
+      need(time, #cname, "time");        \
+      *time = h->bmi.method();           \
+      return FLOES_OK;                   \
+    });                                  \
   }
 FLOES_TIME_GETTER(floes_get_current_time, get_current_time)
 FLOES_TIME_GETTER(floes_get_start_time, get_start_time)
@@ -313,13 +319,13 @@ int floes_set_value_at_indices(floes_t* h, const char* name, const int* inds, in
 
 // ---- Grid -------------------------------------------------------------------------------
 
-#define FLOES_GRID_INT(cname, method, arg)             \
-  int cname(floes_t* h, int grid, int* arg) {          \
-    return guarded(h, #cname, [&] {                    \
-      need(arg, #cname, #arg);                         \
-      *arg = h->bmi.method(grid);                      \
-      return FLOES_OK;                                 \
-    });                                                \
+#define FLOES_GRID_INT(cname, method, arg)    \
+  int cname(floes_t* h, int grid, int* arg) { \
+    return guarded(h, #cname, [&] {           \
+      need(arg, #cname, #arg);                \
+      *arg = h->bmi.method(grid);             \
+      return FLOES_OK;                        \
+    });                                       \
   }
 FLOES_GRID_INT(floes_get_grid_rank, get_grid_rank, rank)
 FLOES_GRID_INT(floes_get_grid_size, get_grid_size, size)
@@ -328,13 +334,13 @@ FLOES_GRID_INT(floes_get_grid_edge_count, get_grid_edge_count, count)
 FLOES_GRID_INT(floes_get_grid_face_count, get_grid_face_count, count)
 #undef FLOES_GRID_INT
 
-#define FLOES_GRID_ARRAY(cname, method, type, arg)     \
-  int cname(floes_t* h, int grid, type* arg) {         \
-    return guarded(h, #cname, [&] {                    \
-      need(arg, #cname, #arg);                         \
-      h->bmi.method(grid, arg);                        \
-      return FLOES_OK;                                 \
-    });                                                \
+#define FLOES_GRID_ARRAY(cname, method, type, arg) \
+  int cname(floes_t* h, int grid, type* arg) {     \
+    return guarded(h, #cname, [&] {                \
+      need(arg, #cname, #arg);                     \
+      h->bmi.method(grid, arg);                    \
+      return FLOES_OK;                             \
+    });                                            \
   }
 FLOES_GRID_ARRAY(floes_get_grid_shape, get_grid_shape, int, shape)
 FLOES_GRID_ARRAY(floes_get_grid_spacing, get_grid_spacing, double, spacing)

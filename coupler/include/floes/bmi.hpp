@@ -16,8 +16,8 @@
 // "rectilinear" (get_grid_x: nx cell-centre x, get_grid_y: ny cell-centre y).
 //
 // Errors: every function throws a floes::Error subclass (ConfigError for the config file,
-// InstabilityError when the state blows up, StateError, ArgumentError below) with a message that names the variable,
-// grid or time at fault. The C API (floes.h) turns these into error codes.
+// InstabilityError when the state blows up, StateError, ArgumentError below) with a message that
+// names the variable, grid or time at fault. The C API (floes.h) turns these into error codes.
 #include <memory>
 #include <string>
 #include <vector>
@@ -75,19 +75,19 @@ class Bmi {
   std::vector<std::string> get_output_var_names() const;
 
   // ---- Variable information -----------------------------------------------------------
-  int get_var_grid(const std::string& name) const;             // 0
-  std::string get_var_type(const std::string& name) const;     // "double"
-  std::string get_var_units(const std::string& name) const;    // UDUNITS-2, e.g. "W m-2"
-  int get_var_itemsize(const std::string& name) const;         // bytes per value, 8
-  int get_var_nbytes(const std::string& name) const;           // itemsize * grid size
-  std::string get_var_location(const std::string& name) const; // "node"
+  int get_var_grid(const std::string& name) const;              // 0
+  std::string get_var_type(const std::string& name) const;      // "double"
+  std::string get_var_units(const std::string& name) const;     // UDUNITS-2, e.g. "W m-2"
+  int get_var_itemsize(const std::string& name) const;          // bytes per value, 8
+  int get_var_nbytes(const std::string& name) const;            // itemsize * grid size
+  std::string get_var_location(const std::string& name) const;  // "node"
 
   // ---- Time ---------------------------------------------------------------------------
-  double get_current_time() const;  // s since run.start
-  double get_start_time() const;    // 0
-  double get_end_time() const;      // run.duration
+  double get_current_time() const;     // s since run.start
+  double get_start_time() const;       // 0
+  double get_end_time() const;         // run.duration
   std::string get_time_units() const;  // "s"
-  double get_time_step() const;     // run.coupling_interval
+  double get_time_step() const;        // run.coupling_interval
 
   // ---- Getters and setters ------------------------------------------------------------
   /// Copy all get_grid_size(0) values of a variable into dest.
@@ -103,22 +103,21 @@ class Bmi {
   /// Set an input variable from get_grid_size(0) values.
   void set_value(const std::string& name, const double* src);
   /// value[inds[k]] = src[k] for k < count (input variables only).
-  void set_value_at_indices(const std::string& name, const int* inds, int count,
-                            const double* src);
+  void set_value_at_indices(const std::string& name, const int* inds, int count, const double* src);
 
   // ---- Grid ---------------------------------------------------------------------------
-  int get_grid_rank(int grid) const;              // 2
-  int get_grid_size(int grid) const;              // nx * ny
-  std::string get_grid_type(int grid) const;      // "uniform_rectilinear" or "rectilinear"
-  void get_grid_shape(int grid, int* shape) const;        // {ny, nx}
-  void get_grid_spacing(int grid, double* spacing) const; // {dy, dx}, m (uniform only)
-  void get_grid_origin(int grid, double* origin) const;   // {yc(0), xc(0)}, m (uniform only)
-  void get_grid_x(int grid, double* x) const;     // nx cell-centre x, m
-  void get_grid_y(int grid, double* y) const;     // ny cell-centre y, m
-  void get_grid_z(int grid, double* z) const;     // error: the grid has rank 2
-  int get_grid_node_count(int grid) const;        // nx * ny
-  int get_grid_edge_count(int grid) const;        // (nx - 1) ny + nx (ny - 1)
-  int get_grid_face_count(int grid) const;        // (nx - 1)(ny - 1)
+  int get_grid_rank(int grid) const;                       // 2
+  int get_grid_size(int grid) const;                       // nx * ny
+  std::string get_grid_type(int grid) const;               // "uniform_rectilinear" or "rectilinear"
+  void get_grid_shape(int grid, int* shape) const;         // {ny, nx}
+  void get_grid_spacing(int grid, double* spacing) const;  // {dy, dx}, m (uniform only)
+  void get_grid_origin(int grid, double* origin) const;    // {yc(0), xc(0)}, m (uniform only)
+  void get_grid_x(int grid, double* x) const;              // nx cell-centre x, m
+  void get_grid_y(int grid, double* y) const;              // ny cell-centre y, m
+  void get_grid_z(int grid, double* z) const;              // error: the grid has rank 2
+  int get_grid_node_count(int grid) const;                 // nx * ny
+  int get_grid_edge_count(int grid) const;                 // (nx - 1) ny + nx (ny - 1)
+  int get_grid_face_count(int grid) const;                 // (nx - 1)(ny - 1)
   // Unstructured-grid connectivity: errors (the grid is structured).
   void get_grid_edge_nodes(int grid, int* edge_nodes) const;
   void get_grid_face_edges(int grid, int* face_edges) const;

@@ -57,3 +57,13 @@ if(FLOES_HAVE_FORTRAN)
     COMMAND $<TARGET_FILE:test_floes_mod> "${COUPLER_SCENE}"
     LABELS regression TIMEOUT 120)
 endif()
+
+# floes.h from a C compiler (C99, pedantic): a C host's coupling step and error messages.
+add_executable(test_c_header test_c_header.c)
+target_link_libraries(test_c_header PRIVATE floes_c)
+set_target_properties(test_c_header PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+                                               LINKER_LANGUAGE CXX)
+target_compile_options(test_c_header PRIVATE $<$<COMPILE_LANGUAGE:C>:-Wall -Wextra -pedantic -Werror>)
+add_floes_script_test(coupler_c_header
+  COMMAND $<TARGET_FILE:test_c_header> "${COUPLER_SCENE}"
+  LABELS regression TIMEOUT 60)

@@ -44,12 +44,10 @@ int main(int argc, char** argv) {
       model.import_field("Sa_u") = ocean.sa_u;
       model.import_field("Sa_v") = ocean.sa_v;
       model.advance(dt);
-      const ex::IceToOcean f{model.export_field("Si_ifrac").data(),
-                             model.export_field("Fioi_melth").data(),
-                             model.export_field("Fioi_swpen").data(),
-                             model.export_field("Fioi_meltw").data(),
-                             model.export_field("Fioi_taux").data(),
-                             model.export_field("Fioi_tauy").data()};
+      const ex::IceToOcean f{
+          model.export_field("Si_ifrac").data(),   model.export_field("Fioi_melth").data(),
+          model.export_field("Fioi_swpen").data(), model.export_field("Fioi_meltw").data(),
+          model.export_field("Fioi_taux").data(),  model.export_field("Fioi_tauy").data()};
       ex::step_slab_ocean(params, ocean, f, dt);
     }
 
@@ -68,13 +66,14 @@ int main(int argc, char** argv) {
     // The scene must exercise the coupling: ice moved by the winds and heat exchanged.
     double stress = 0;
     for (double t : model.export_field("Fioi_taux")) stress += std::fabs(t);
-    std::printf("floes_coupler_reference: %ld steps, %zu elements, sum |Fioi_taux| %.6g N m-2, "
-                "heat from ice %.6g J, fresh water from ice %.6g kg\n",
-                nsteps, model.elements().size(), stress, ocean.heat_from_ice,
-                ocean.water_from_ice);
+    std::printf(
+        "floes_coupler_reference: %ld steps, %zu elements, sum |Fioi_taux| %.6g N m-2, "
+        "heat from ice %.6g J, fresh water from ice %.6g kg\n",
+        nsteps, model.elements().size(), stress, ocean.heat_from_ice, ocean.water_from_ice);
     if (!(stress > 0) || ocean.heat_from_ice == 0 || ocean.water_from_ice == 0) {
-      std::fprintf(stderr, "floes_coupler_reference: the scene exchanged no stress, heat or "
-                           "water with the ocean; the comparison would be empty\n");
+      std::fprintf(stderr,
+                   "floes_coupler_reference: the scene exchanged no stress, heat or "
+                   "water with the ocean; the comparison would be empty\n");
       return 1;
     }
   } catch (const std::exception& e) {

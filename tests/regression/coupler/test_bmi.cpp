@@ -51,14 +51,14 @@ TEST_F(BmiTest, ComponentAndVariableLists) {
     EXPECT_EQ(bmi.get_var_units(out[k]), floes::export_field_info()[k].units);
   }
   // The NUOPC names of PHYSICS §8 with their units.
-  for (const char* n : {"So_t", "So_s", "So_u", "So_v", "So_dhdx", "So_dhdy", "Fioo_q", "Sa_u",
-                        "Sa_v", "Sa_tbot", "Sa_shum", "Sa_pbot", "Faxa_lwdn", "Faxa_swdn",
-                        "Faxa_snow", "Faxa_rain"}) {
+  for (const char* n :
+       {"So_t", "So_s", "So_u", "So_v", "So_dhdx", "So_dhdy", "Fioo_q", "Sa_u", "Sa_v", "Sa_tbot",
+        "Sa_shum", "Sa_pbot", "Faxa_lwdn", "Faxa_swdn", "Faxa_snow", "Faxa_rain"}) {
     EXPECT_NE(std::find(in.begin(), in.end(), n), in.end()) << n;
   }
-  for (const char* n : {"Si_ifrac", "Si_t", "Si_vice", "Si_vsno", "Faii_taux", "Faii_tauy",
-                        "Fioi_melth", "Fioi_swpen", "Fioi_meltw", "Fioi_salt", "Fioi_taux",
-                        "Fioi_tauy"}) {
+  for (const char* n :
+       {"Si_ifrac", "Si_t", "Si_vice", "Si_vsno", "Faii_taux", "Faii_tauy", "Fioi_melth",
+        "Fioi_swpen", "Fioi_meltw", "Fioi_salt", "Fioi_taux", "Fioi_tauy"}) {
     EXPECT_NE(std::find(out.begin(), out.end(), n), out.end()) << n;
   }
   EXPECT_EQ(bmi.get_var_units("So_t"), "K");
@@ -179,15 +179,15 @@ TEST_F(BmiTest, GetSetRoundTrip) {
   expect_error<floes::ArgumentError>([&] { bmi.get_value_at_indices("Sa_u", got, bad, 2); },
                                      {"index 128 (entry 1)", "0 .. 127"});
   const int negative[1] = {-1};
-  expect_error<floes::ArgumentError>(
-      [&] { bmi.set_value_at_indices("Sa_u", negative, 1, vals); }, {"index -1"});
+  expect_error<floes::ArgumentError>([&] { bmi.set_value_at_indices("Sa_u", negative, 1, vals); },
+                                     {"index -1"});
 
   // Outputs can be read everywhere, set nowhere.
   bmi.get_value_at_indices("Si_ifrac", got, inds, 3);
   expect_error<floes::ArgumentError>([&] { bmi.set_value("Si_ifrac", src.data()); },
                                      {"set_value", "'Si_ifrac' is an output variable"});
-  expect_error<floes::ArgumentError>(
-      [&] { bmi.set_value_at_indices("Fioi_taux", inds, 1, vals); }, {"output variable"});
+  expect_error<floes::ArgumentError>([&] { bmi.set_value_at_indices("Fioi_taux", inds, 1, vals); },
+                                     {"output variable"});
 }
 
 TEST_F(BmiTest, OutputPointersFollowUpdates) {
@@ -212,8 +212,8 @@ TEST_F(BmiTest, UnknownNamesGiveClearErrors) {
   double v[kN];
   expect_error<floes::ArgumentError>(
       [&] { bmi.get_value("So_tt", v); },
-      {"get_value", "'So_tt' is not a floes variable", "did you mean 'So_t'", "input variables:",
-       "output variables:", "Fioi_melth"});
+      {"get_value", "'So_tt' is not a floes variable", "did you mean 'So_t'",
+       "input variables:", "output variables:", "Fioi_melth"});
   expect_error<floes::ArgumentError>([&] { bmi.get_var_units("sea_ice_conc"); },
                                      {"get_var_units", "'sea_ice_conc'"});
   expect_error<floes::ArgumentError>([&] { bmi.get_value_ptr("si_ifrac"); },

@@ -54,7 +54,7 @@ G2Result run_g2(const std::string& scene) {
   ice.get_grid_mask(0, mask.data());
   const ex::SlabOceanParams params;
   ex::SlabOcean ocean = ex::make_slab_ocean(params, nx, ny, xc, yc, mask, area);
-  const ex::IceToOcean fluxes{ice.get_value_ptr("Si_ifrac"),  ice.get_value_ptr("Fioi_melth"),
+  const ex::IceToOcean fluxes{ice.get_value_ptr("Si_ifrac"),   ice.get_value_ptr("Fioi_melth"),
                               ice.get_value_ptr("Fioi_swpen"), ice.get_value_ptr("Fioi_meltw"),
                               ice.get_value_ptr("Fioi_taux"),  ice.get_value_ptr("Fioi_tauy")};
   const double dt = ice.get_time_step();
@@ -76,9 +76,8 @@ G2Result run_g2(const std::string& scene) {
 
     const auto& b = ice.model().thermo().budget();
     const auto& t = b.terms;
-    const double w_ice = t.melt_top + t.melt_bottom + t.melt_lateral + t.removed_ice +
-                         t.snow_melt + t.snow_lateral + t.removed_snow - t.growth_bottom -
-                         t.growth_water;
+    const double w_ice = t.melt_top + t.melt_bottom + t.melt_lateral + t.removed_ice + t.snow_melt +
+                         t.snow_lateral + t.removed_snow - t.growth_bottom - t.growth_water;
     const double scale = b.mass_before + t.magnitude();
     const double rel = std::fabs(w_ocean - w_ice) / scale;
     // Diagnostics for a failure: the same water without the concentration clip (gridded ice
@@ -98,14 +97,14 @@ G2Result run_g2(const std::string& scene) {
       h_scale += std::fabs((fl.melth[e] + fl.swpen[e]) * area_e) * dt;
     }
     EXPECT_LE(std::fabs(h_ocean - h_ice), 1e-12 * h_scale)
-        << "step " << step << ": heat to the ocean " << h_ocean << " J, booked by the ice "
-        << h_ice << " J";
+        << "step " << step << ": heat to the ocean " << h_ocean << " J, booked by the ice " << h_ice
+        << " J";
     r.heat_to_ocean += h_ocean;
     r.heat_from_ice += h_ice;
     EXPECT_LE(rel, 1e-12) << "step " << step << ": water to the ocean " << w_ocean
                           << " kg, from the ice budget " << w_ice << " kg (scale " << scale
-                          << " kg); unclipped " << w_unclipped << " kg, element sum "
-                          << w_elements << " kg";
+                          << " kg); unclipped " << w_unclipped << " kg, element sum " << w_elements
+                          << " kg";
     r.max_relative = std::max(r.max_relative, rel);
     r.water_to_ocean += w_ocean;
     r.water_from_budget += w_ice;
@@ -114,11 +113,13 @@ G2Result run_g2(const std::string& scene) {
 }
 
 TEST(G2, FreshWaterToTheOceanBalancesTheIceBudget) {
-  const G2Result r = run_g2(std::string(FLOES_SOURCE_DIR) + "/tests/regression/coupler/g2_scene.yaml");
-  std::printf("G2: %ld steps, water to the ocean %.9e kg, from the ice budget %.9e kg, largest "
-              "relative step residual %.3e; heat to the ocean %.9e J, booked by the ice %.9e J\n",
-              r.steps, r.water_to_ocean, r.water_from_budget, r.max_relative, r.heat_to_ocean,
-              r.heat_from_ice);
+  const G2Result r =
+      run_g2(std::string(FLOES_SOURCE_DIR) + "/tests/regression/coupler/g2_scene.yaml");
+  std::printf(
+      "G2: %ld steps, water to the ocean %.9e kg, from the ice budget %.9e kg, largest "
+      "relative step residual %.3e; heat to the ocean %.9e J, booked by the ice %.9e J\n",
+      r.steps, r.water_to_ocean, r.water_from_budget, r.max_relative, r.heat_to_ocean,
+      r.heat_from_ice);
   EXPECT_NE(r.water_from_budget, 0.0);  // the scene must exchange water
 }
 
