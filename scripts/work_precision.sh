@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Work–precision sweeps of the cases with exact answers (VERIFICATION.md D1, D2, T1):
+# error against the exact answer vs wall time (median of 3 runs), one CSV and one log-log
+# PNG per case in docs/results/ (wp_free_drift, wp_two_discs, wp_stefan), and the machine
+# line in docs/results/wp_machine.txt for docs/results/wp_README.md.
+#
+# Usage: scripts/work_precision.sh [BUILD_DIR] [REPEAT]   (default build-wp, 3)
+# Needs the wp_bench target: make -C BUILD_DIR wp_bench. Takes about a minute.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="${1:-$root/build-wp}"
+repeat="${2:-3}"
+bench="$build/tests/bench/work_precision/wp_bench"
+out="$root/docs/results"
+[[ -x "$bench" ]] || { echo "work_precision.sh: $bench not found; run: make -C $build wp_bench" >&2; exit 1; }
+mkdir -p "$out"
+for c in free_drift two_discs stefan; do
+  echo "== $c" >&2
+  "$bench" "$c" --repeat "$repeat" > "$out/wp_$c.csv"
+done
+{
+  echo "date: $(date -u +%Y-%m-%dT%H:%MZ)"
+  echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) vCPU"
+  echo "load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)"
+  echo "commit: $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+  echo "repeat: $repeat (medians)"
+} > "$out/wp_machine.txt"
+/usr/bin/python3 "$root/scripts/wp_plot.py" "$out"

@@ -1,0 +1,100 @@
+#!/usr/bin/python3
+"""Log-log work-precision plots (error vs wall time) from docs/results/wp_*.csv.
+
+Usage: scripts/wp_plot.py [RESULTS_DIR]   (default docs/results). Writes wp_<case>.png.
+"""
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def col(rows, name):
+    return [float(r[name]) for r in rows]
+
+
+def annotate(ax, xs, ys, labels):
+    for x, y, t in zip(xs, ys, labels):
+        ax.annotate(t, (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
+
+
+def floor(v, eps=1e-16):
+    return [max(x, eps) for x in v]
+
+
+def main():
+    d = sys.argv[1] if len(sys.argv) > 1 else "docs/results"
+    machine = ""
+    mp = os.path.join(d, "wp_machine.txt")
+    if os.path.exists(mp):
+        machine = open(mp).read().splitlines()[1].replace("cpu: ", "")
+
+    # D1 free drift
+    rows = read(os.path.join(d, "wp_free_drift.csv"))
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    t = col(rows, "wall_s_median")
+    ax.loglog(t, floor(col(rows, "position_rel_error")), "o-", label="position after 1 day (vs RK4 reference)")
+    ax.loglog(t, floor(col(rows, "speed_rel_error")), "s--", label="steady drift speed (vs PHYSICS §3)")
+    annotate(ax, t, floor(col(rows, "position_rel_error")), ["%g s" % float(r["max_substep_s"]) for r in rows])
+    ax.axhline(5e-3, color="grey", lw=0.8, ls=":", label="D1 tolerance 0.5 %")
+    ax.set_xlabel("wall time, s (1024 elements, 1 day; median of runs)")
+    ax.set_ylabel("relative error")
+    ax.set_title("D1 free drift: sub-step sweep (dynamics.max_substep)")
+    ax.legend(fontsize=8)
+    ax.text(0.01, 0.01, machine, transform=ax.transAxes, fontsize=6, color="grey")
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "wp_free_drift.png"), dpi=120)
+    plt.close(fig)
+
+    # D2 two discs
+    rows = read(os.path.join(d, "wp_two_discs.csv"))
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    t = col(rows, "wall_s_median")
+    ax.loglog(t, col(rows, "restitution_mean_rel_error"), "o-", label="restitution e, mean over 256 pairs")
+    ax.loglog(t, col(rows, "restitution_max_rel_error"), "o:", color="C0", alpha=0.6, label="restitution e, worst pair")
+    ax.loglog(t, col(rows, "contact_time_mean_rel_error"), "s-", label="contact time t_c, mean")
+    annotate(ax, t, col(rows, "restitution_mean_rel_error"), ["cfl %g" % float(r["cfl"]) for r in rows])
+    ax.axhline(1e-2, color="grey", lw=0.8, ls=":", label="D2 tolerance 1 %")
+    ax.set_xlabel("wall time, s (512 elements, 300 s; median of runs)")
+    ax.set_ylabel("relative error")
+    ax.set_title("D2 two-disc collision (hooke, zeta = 0.3): dynamics.cfl sweep")
+    ax.legend(fontsize=8)
+    ax.text(0.01, 0.01, machine, transform=ax.transAxes, fontsize=6, color="grey")
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "wp_two_discs.png"), dpi=120)
+    plt.close(fig)
+
+    # T1 Stefan
+    rows = read(os.path.join(d, "wp_stefan.csv"))
+    k = [r for r in rows if r["case"] == "stefan_kernel"]
+    m = [r for r in rows if r["case"] == "stefan_model"]
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    lab = lambda dt: ("%g h" % (dt / 3600) if dt < 86400 else "%g d" % (dt / 86400))
+    ax.loglog(col(k, "wall_s_median"), col(k, "rel_error"), "o-",
+              label="column kernel, fixed T_s, 1000 columns (vs Stefan law)")
+    annotate(ax, col(k, "wall_s_median"), col(k, "rel_error"), [lab(float(r["dt_s"])) for r in k])
+    ax.loglog(col(m, "wall_s_median"), col(m, "rel_error"), "s--",
+              label="stefan scene via Model, 1 column (vs its 5-min run)")
+    ax.axhline(1e-3, color="grey", lw=0.8, ls=":", label="T1 tolerance 0.1 %")
+    ax.set_xlabel("wall time, s (100 days; median of runs)")
+    ax.set_ylabel("relative error of h(100 d)")
+    ax.set_title("T1 Stefan growth: thermodynamic step (coupling interval) sweep")
+    ax.legend(fontsize=8)
+    ax.text(0.01, 0.01, machine, transform=ax.transAxes, fontsize=6, color="grey")
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "wp_stefan.png"), dpi=120)
+    plt.close(fig)
+    print("wrote wp_free_drift.png, wp_two_discs.png, wp_stefan.png in", d)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,375 @@
+// Work–precision sweeps (VERIFICATION.md "work–precision"): run a verification case with an
+// exact answer at several sub-steps or coupling intervals, print one CSV row per setting
+// with the error against the exact answer and the wall time (median of --repeat runs).
+//
+//   wp_bench free_drift  [--repeat 3]   D1 through the Model: 1024 non-interacting elements
+//                                       (2 m ice, 10 m/s wind, f-plane 80 N), 1 day; sweep
+//                                       dynamics.max_substep; errors: position after 1 day
+//                                       vs a converged RK4 trajectory of the same ODE, and
+//                                       the drift speed vs the analytic steady state.
+//   wp_bench two_discs   [--repeat 3]   D2 through the Model: 256 independent head-on pairs
+//                                       (hooke, zeta = 0.3); sweep dynamics.cfl; errors:
+//                                       restitution and contact time vs the exact ones.
+//   wp_bench stefan      [--repeat 3]   T1: zero-layer column with a prescribed surface
+//                                       temperature (dT = 20 K), 100 days; sweep the
+//                                       thermodynamic step (= run.coupling_interval); error:
+//                                       h(100 d) vs the Stefan law. Plus the stefan scene
+//                                       through the Model (energy-balance surface), error vs
+//                                       its finest-step run.
+//
+// CSV goes to stdout; progress to stderr.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+#include "core/error.hpp"
+#include "model/model.hpp"
+#include "thermo/column.hpp"
+
+using namespace floes;
+
+namespace {
+
+constexpr double kRhoIce = 917.0;
+constexpr double kRhoAirCa = 1.3 * 1.2e-3;
+constexpr double kRhoWCw = 1026.0 * 5.5e-3;
+constexpr double kPi = 3.14159265358979323846;
+
+Config make_config(const std::string& yaml) {
+  static Schema schema = [] {
+    Schema s;
+    Model::declare_config(s);
+    return s;
+  }();
+  return Config::from_yaml(schema, yaml, "wp_bench.yaml");
+}
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const char* tmp = std::getenv("TMPDIR");
+  const std::string path = std::string(tmp ? tmp : "/tmp") + "/floes_wp_" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+double seconds_of(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// ---- D1 free drift -------------------------------------------------------------------
+
+// dv/dt = tau/(rho h) - (rho_w C_w/(rho h)) |v| v - f k x v from rest; RK4 with step h.
+void rk4_drift(double tau, double rho_h, double f, double t, double h, double& x, double& y,
+               double& u, double& v) {
+  auto rhs = [&](double uu, double vv, double& du, double& dv) {
+    const double s = std::hypot(uu, vv);
+    du = tau / rho_h - kRhoWCw / rho_h * s * uu + f * vv;
+    dv = -kRhoWCw / rho_h * s * vv - f * uu;
+  };
+  x = y = u = v = 0;
+  const long n = std::lround(t / h);
+  for (long k = 0; k < n; ++k) {
+    double a1, b1, a2, b2, a3, b3, a4, b4;
+    rhs(u, v, a1, b1);
+    rhs(u + 0.5 * h * a1, v + 0.5 * h * b1, a2, b2);
+    rhs(u + 0.5 * h * a2, v + 0.5 * h * b2, a3, b3);
+    rhs(u + h * a3, v + h * b3, a4, b4);
+    // position: x' = u, integrated with the same stages (u at the stage points)
+    x += h / 6 * (u + 2 * (u + 0.5 * h * a1) + 2 * (u + 0.5 * h * a2) + (u + h * a3));
+    y += h / 6 * (v + 2 * (v + 0.5 * h * b1) + 2 * (v + 0.5 * h * b2) + (v + h * b3));
+    u += h / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+    v += h / 6 * (b1 + 2 * b2 + 2 * b3 + b4);
+  }
+}
+
+void free_drift(int repeat) {
+  const double h = 2.0, lat = 80.0, wind = 10.0, t_end = 86400.0;
+  const double f = 2 * 7.292e-5 * std::sin(lat * kPi / 180.0);
+  const double tau = kRhoAirCa * wind * wind, rho_h = kRhoIce * h;
+  // Exact steady state (PHYSICS §3) by bisection.
+  double lo = 0, hi = 5;
+  for (int it = 0; it < 200; ++it) {
+    const double s = 0.5 * (lo + hi);
+    (s * std::hypot(kRhoWCw * s, rho_h * f) > tau ? hi : lo) = s;
+  }
+  const double speed_exact = 0.5 * (lo + hi);
+  double xr, yr, ur, vr;
+  rk4_drift(tau, rho_h, f, t_end, 0.25, xr, yr, ur, vr);
+  double xr2, yr2, ur2, vr2;
+  rk4_drift(tau, rho_h, f, t_end, 0.5, xr2, yr2, ur2, vr2);
+  std::fprintf(stderr, "free_drift: reference displacement (%.3f, %.3f) km, RK4 self-error %.1e\n",
+               1e-3 * xr, 1e-3 * yr, std::hypot(xr - xr2, yr - yr2) / std::hypot(xr, yr));
+  // 32 x 32 elements of 1 km radius, 8 km apart, in a 400 km box (no contacts: independent).
+  std::string rows = "x y r thickness area\n";
+  for (int j = 0; j < 32; ++j) {
+    for (int i = 0; i < 32; ++i) {
+      rows += std::to_string(60e3 + 8e3 * i) + " " + std::to_string(60e3 + 8e3 * j) + " 1000 " +
+              std::to_string(h) + " 3141592.653589793\n";
+    }
+  }
+  const std::string file = write_file("free_drift.txt", rows);
+  std::printf("case,max_substep_s,substeps,elements,position_rel_error,speed_rel_error,"
+              "angle_rel_error,wall_s_median,wall_s_min,wall_s_max,element_steps_per_s\n");
+  for (double dt : {10.0, 30.0, 60.0, 120.0, 300.0, 600.0, 1200.0, 1800.0, 3600.0}) {
+    const std::string yaml =
+        "grid: {nx: 40, ny: 40, dx: 10 km, dy: 10 km}\n"
+        "packing: {kind: file, file: " + file + "}\n"
+        "thermo: {model: none}\ncontact: {model: none}\n"
+        "forcing: {wind: {kind: uniform, u: 10 m/s, v: 0}}\n"
+        "dynamics: {coriolis: f_plane, latitude: 80, max_substep: " + std::to_string(dt) + "}\n";
+    std::vector<double> walls;
+    double pos_err = 0, speed_err = 0, angle_err = 0, esteps = 0;
+    long substeps = 0;
+    std::size_t n = 0;
+    for (int r = 0; r < repeat; ++r) {
+      Model m(make_config(yaml));
+      const double x0 = m.elements().x[0], y0 = m.elements().y[0];
+      walls.push_back(seconds_of([&] {
+        for (int k = 0; k < 8; ++k) m.advance(3 * 3600.0);  // 3-hour coupling steps
+      }));
+      const ElementStore& e = m.elements();
+      n = e.size();
+      pos_err = std::hypot(e.x[0] - x0 - xr, e.y[0] - y0 - yr) / std::hypot(xr, yr);
+      speed_err = std::fabs(std::hypot(e.vx[0], e.vy[0]) / speed_exact - 1);
+      const double angle_exact = std::atan2(rho_h * f, kRhoWCw * speed_exact);
+      angle_err = std::fabs(-std::atan2(e.vy[0], e.vx[0]) / angle_exact - 1);
+      substeps = m.stats().substeps;
+      esteps = m.stats().element_substeps;
+    }
+    const double med = median(walls);
+    std::printf("free_drift,%g,%ld,%zu,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e\n", dt, substeps, n,
+                pos_err, speed_err, angle_err, med,
+                *std::min_element(walls.begin(), walls.end()),
+                *std::max_element(walls.begin(), walls.end()), esteps / med);
+    std::fflush(stdout);
+    std::fprintf(stderr, "free_drift dt %g: position error %.2e, %.3f s\n", dt, pos_err, med);
+  }
+}
+
+// ---- D2 two discs --------------------------------------------------------------------
+
+void two_discs(int repeat) {
+  // 256 pairs (r = 1 km, h = 1 m), 20 km apart, each approaching head-on at +-0.5 m/s;
+  // pair k starts with a gap of 100 + 20 k / 256 m, so the instants of first contact fall
+  // at all phases within a sub-step (the error of one pair depends on that phase; the CSV
+  // gives the mean and the largest over the pairs). kn = 1e8 N/m, zeta = 0.3, mu = 0.3; no
+  // drag, no Coriolis.
+  const double kn = 1e8, zeta = 0.3, r = 1000.0, area = kPi * r * r;
+  const double mass = kRhoIce * 1.0 * area, m_red = 0.5 * mass;
+  const double e_exact = std::exp(-zeta * kPi / std::sqrt(1 - zeta * zeta));
+  const double tc_exact = kPi / std::sqrt(kn / m_red * (1 - zeta * zeta));
+  const int npairs = 256;
+  std::string rows = "x y r thickness vx area\n";
+  for (int k = 0; k < npairs; ++k) {
+    const double cx = 10e3 + 20e3 * (k % 16), cy = 10e3 + 20e3 * (k / 16);
+    const double half = 1000.0 + 0.5 * (100.0 + 20.0 * k / npairs);
+    rows += std::to_string(cx - half) + " " + std::to_string(cy) + " 1000 1.0 0.5 " +
+            std::to_string(area) + "\n";
+    rows += std::to_string(cx + half) + " " + std::to_string(cy) + " 1000 1.0 -0.5 " +
+            std::to_string(area) + "\n";
+  }
+  const std::string file = write_file("two_discs.txt", rows);
+  std::printf("case,cfl,dt_s,dt_over_tc,substeps,elements,restitution_exact,"
+              "restitution_mean_rel_error,restitution_max_rel_error,contact_time_exact_s,"
+              "contact_time_mean_rel_error,contact_time_max_rel_error,wall_s_median,wall_s_min,"
+              "wall_s_max,element_steps_per_s\n");
+  for (double cfl : {0.005, 0.01, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5}) {
+    char yaml[1024];
+    std::snprintf(yaml, sizeof yaml,
+                  "grid: {nx: 32, ny: 32, dx: 10 km, dy: 10 km}\n"
+                  "packing: {kind: file, file: %s}\n"
+                  "thermo: {model: none}\n"
+                  "contact: {model: hooke, hooke: {kn: %g, damping_ratio: %g, mu: 0.3}}\n"
+                  "dynamics: {coriolis: none, ocean_drag: false, cfl: %.17g, max_substep: 1e6}\n",
+                  file.c_str(), kn, zeta, cfl);
+    // Timed runs: 300 s (the collisions are at 100-135 s) in 10 s coupling steps.
+    std::vector<double> walls;
+    double esteps = 0, dt = 0;
+    long substeps = 0;
+    std::size_t n = 0;
+    for (int rr = 0; rr < repeat; ++rr) {
+      Model m(make_config(yaml));
+      walls.push_back(seconds_of([&] {
+        for (int k = 0; k < 30; ++k) m.advance(10.0);
+      }));
+      n = m.elements().size();
+      substeps = m.stats().substeps;
+      esteps = m.stats().element_substeps;
+      dt = 10.0 / m.stats().last_substeps;
+    }
+    // Measurement run: one sub-step per advance; per pair the crossings of delta = 0
+    // (interpolated within the sub-step) and the relative velocity after separation.
+    double e_mean = 0, e_max = 0, tc_mean = 0, tc_max = 0;
+    {
+      Model m(make_config(yaml));
+      const double h = m.stable_substep();
+      const ElementStore& e = m.elements();
+      std::int64_t id0 = e.id[0];
+      for (std::size_t i = 0; i < e.size(); ++i) id0 = std::min(id0, e.id[i]);
+      std::vector<std::size_t> at(e.size());
+      auto index = [&]() {
+        for (std::size_t i = 0; i < e.size(); ++i) at[e.id[i] - id0] = i;
+      };
+      auto overlap = [&](int k) {
+        const std::size_t a = at[2 * k], b = at[2 * k + 1];
+        return e.radius[a] + e.radius[b] - std::hypot(e.x[b] - e.x[a], e.y[b] - e.y[a]);
+      };
+      index();
+      std::vector<double> prev(npairs), t0(npairs, -1), t1(npairs, -1);
+      for (int k = 0; k < npairs; ++k) prev[k] = overlap(k);
+      for (double t = 0; t < 300.0;) {
+        m.advance(h);
+        t += h;
+        index();
+        for (int k = 0; k < npairs; ++k) {
+          const double now = overlap(k);
+          if (prev[k] <= 0 && now > 0 && t0[k] < 0) t0[k] = t - h * now / (now - prev[k]);
+          if (prev[k] > 0 && now <= 0 && t0[k] >= 0 && t1[k] < 0)
+            t1[k] = t - h * now / (now - prev[k]);
+          prev[k] = now;
+        }
+      }
+      for (int k = 0; k < npairs; ++k) {
+        if (t1[k] < 0) throw Error("two_discs: a pair did not separate within 300 s");
+        // e = -(v_b - v_a)_after / (v_b - v_a)_before, (v_b - v_a)_before = -1 m/s.
+        const double en = e.vx[at[2 * k + 1]] - e.vx[at[2 * k]];
+        const double ee = std::fabs(en / e_exact - 1), te = std::fabs((t1[k] - t0[k]) / tc_exact - 1);
+        e_mean += ee / npairs;
+        tc_mean += te / npairs;
+        e_max = std::max(e_max, ee);
+        tc_max = std::max(tc_max, te);
+      }
+    }
+    const double med = median(walls);
+    std::printf("two_discs,%g,%.6e,%.6e,%ld,%zu,%.9f,%.6e,%.6e,%.9f,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e\n",
+                cfl, dt, dt / tc_exact, substeps, n, e_exact, e_mean, e_max, tc_exact, tc_mean,
+                tc_max, med, *std::min_element(walls.begin(), walls.end()),
+                *std::max_element(walls.begin(), walls.end()), esteps / med);
+    std::fflush(stdout);
+    std::fprintf(stderr, "two_discs cfl %g: e error mean %.2e max %.2e, t_c error mean %.2e max %.2e, %.3f s\n",
+                 cfl, e_mean, e_max, tc_mean, tc_max, med);
+  }
+}
+
+// ---- T1 Stefan -----------------------------------------------------------------------
+
+void stefan(int repeat) {
+  using namespace floes::thermo;
+  ZeroLayerParams p;
+  p.ocean_mode = OceanHeatFluxMode::Prescribed;  // F_ocn = 0
+  const double h0 = 0.2, dT = 20.0, days = 100.0, t_end = days * 86400.0;
+  const double exact =
+      std::sqrt(h0 * h0 + 2 * p.k_ice * dT * t_end / (p.rho_ice * p.latent_fusion));
+  const int columns = 1000;  // columns per timed run, so the time is measurable
+  std::printf("case,dt_s,steps,columns,h_100d_m,h_exact_m,rel_error,wall_s_median,wall_s_min,"
+              "wall_s_max,column_steps_per_s\n");
+  for (double dt : {600.0, 1800.0, 3600.0, 3 * 3600.0, 6 * 3600.0, 43200.0, 86400.0,
+                    2 * 86400.0, 5 * 86400.0}) {
+    const long steps = std::lround(t_end / dt);
+    std::vector<double> walls;
+    double h = 0;
+    for (int r = 0; r < repeat; ++r) {
+      std::vector<ColumnState> cols(columns);
+      ColumnForcing f;
+      f.s_water = 34.0;
+      f.t_water = freezing_temperature(f.s_water);
+      f.prescribed_t_surface = true;
+      f.t_surface = f.t_water - dT;
+      walls.push_back(seconds_of([&] {
+        for (auto& c : cols) c = ColumnState{1.0, h0, 0.0, f.t_surface};
+        for (long k = 0; k < steps; ++k) {
+          for (auto& c : cols) zero_layer_step(p, f, dt, c);
+        }
+      }));
+      h = cols[0].ice_volume;
+    }
+    const double med = median(walls);
+    std::printf("stefan_kernel,%g,%ld,%d,%.9f,%.9f,%.6e,%.6e,%.6e,%.6e,%.6e\n", dt, steps, columns,
+                h, exact, std::fabs(h / exact - 1), med,
+                *std::min_element(walls.begin(), walls.end()),
+                *std::max_element(walls.begin(), walls.end()),
+                static_cast<double>(steps) * columns / med);
+    std::fflush(stdout);
+    std::fprintf(stderr, "stefan dt %g: error %.2e, %.4f s\n", dt, std::fabs(h / exact - 1), med);
+  }
+  // The stefan scene through the Model (surface temperature from the energy balance): the
+  // coupling interval sweep against its finest run (no closed form).
+  const std::string file =
+      write_file("column.txt", "x y r thickness area\n10000 10000 10000 0.2 4e8\n");
+  auto run_model = [&](double dt, double& wall) {
+    const std::string yaml =
+        "grid: {nx: 1, ny: 1, dx: 20 km, dy: 20 km}\n"
+        "packing: {kind: file, file: " + file + "}\n"
+        "dynamics: {enabled: false}\ncontact: {model: none}\n"
+        "thermo: {model: zero_layer, atmosphere: constant, atm: {sw_down: 0, lw_down: 215, "
+        "t_air: 251.15, q_air: 0, snowfall: 0}, ocean: fixed, ocean_temperature: 271.35, "
+        "ocean_heat_flux_mode: prescribed, ocean_heat_flux: 0, lateral_melt: false}\n";
+    Model m(make_config(yaml));
+    const long steps = std::lround(t_end / dt);
+    wall = seconds_of([&] {
+      for (long k = 0; k < steps; ++k) m.advance(dt);
+    });
+    return m.elements().ice_volume[0] / m.elements().ice_area[0];
+  };
+  double wref;
+  const double ref = run_model(300.0, wref);
+  std::fprintf(stderr, "stefan scene reference (300 s): h = %.6f m\n", ref);
+  for (double dt : {600.0, 1800.0, 3600.0, 3 * 3600.0, 6 * 3600.0, 43200.0, 86400.0,
+                    2 * 86400.0, 5 * 86400.0}) {
+    std::vector<double> walls;
+    double h = 0;
+    for (int r = 0; r < repeat; ++r) {
+      double w;
+      h = run_model(dt, w);
+      walls.push_back(w);
+    }
+    const double med = median(walls);
+    std::printf("stefan_model,%g,%ld,1,%.9f,%.9f,%.6e,%.6e,%.6e,%.6e,%.6e\n", dt,
+                std::lround(t_end / dt), h, ref, std::fabs(h / ref - 1), med,
+                *std::min_element(walls.begin(), walls.end()),
+                *std::max_element(walls.begin(), walls.end()), std::lround(t_end / dt) / med);
+    std::fflush(stdout);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: wp_bench free_drift|two_discs|stefan [--repeat N]\n");
+    return 2;
+  }
+  const std::string which = argv[1];
+  int repeat = 3;
+  for (int i = 2; i + 1 < argc; ++i) {
+    if (std::string(argv[i]) == "--repeat") repeat = std::max(1, std::atoi(argv[i + 1]));
+  }
+  try {
+    if (which == "free_drift") free_drift(repeat);
+    else if (which == "two_discs") two_discs(repeat);
+    else if (which == "stefan") stefan(repeat);
+    else {
+      std::fprintf(stderr, "wp_bench: unknown case '%s' (free_drift, two_discs, stefan)\n",
+                   which.c_str());
+      return 2;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wp_bench: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
