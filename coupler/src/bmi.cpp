@@ -123,7 +123,11 @@ void Bmi::update_until(double time) {
   const double n_real = (time - now) / dt_;
   const double n = std::round(n_real);
   const double tol = 1e-9 * std::max(1.0, std::fabs(n_real));
-  if (!std::isfinite(time) || n_real < -tol) {
+  if (!std::isfinite(time)) {
+    throw ArgumentError("floes BMI update_until(" + format_seconds(time) +
+                        "): the time must be a finite number of seconds");
+  }
+  if (n_real < -tol) {
     throw ArgumentError(
         "floes BMI update_until(" + format_seconds(time) +
         "): the time is before the current time " + format_seconds(now) +
@@ -139,6 +143,12 @@ void Bmi::update_until(double time) {
         " = " +
         format_seconds(dt_) + ") after the current time " + format_seconds(now) +
         "; the nearest such times are " + format_seconds(below) + " and " + format_seconds(above));
+  }
+  if (n > 1e15) {
+    throw ArgumentError("floes BMI update_until(" + format_seconds(time) +
+                        "): " + format_seconds(time - now) +
+                        " ahead is more coupling intervals than a "
+                        "run can take; ask for a nearer time");
   }
   for (long k = 0; k < static_cast<long>(n); ++k) update();
 }

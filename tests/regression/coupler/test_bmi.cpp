@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -144,6 +145,7 @@ TEST_F(BmiTest, Times) {
   expect_error<floes::ArgumentError>([&] { bmi.update_until(3600.0); },
                                      {"update_until(3600 s)", "before the current time 10800 s"});
   expect_error<floes::ArgumentError>([&] { bmi.update_until(1e4); }, {"before the current time"});
+  expect_error<floes::ArgumentError>([&] { bmi.update_until(std::nan("")); }, {"finite"});
   // Failed calls leave the model where it was.
   EXPECT_EQ(bmi.get_current_time(), 10800.0);
   EXPECT_EQ(bmi.model().stats().coupling_steps, 3);
