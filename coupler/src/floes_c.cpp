@@ -19,8 +19,12 @@ namespace {
 
 const char* const kNullHandle = "floes: the floes_t handle is NULL; create one with floes_create()";
 
-int record(floes_t* h, int code, const std::string& message) {
-  h->error = message;
+int record(floes_t* h, int code, const char* message) noexcept {
+  try {
+    h->error = message;
+  } catch (...) {
+    h->error.clear();  // no memory for the message: the code still tells what went wrong
+  }
   return code;
 }
 
@@ -45,19 +49,21 @@ int guarded(floes_t* h, const char* function, F&& f) noexcept {
     return record(h, FLOES_ERROR, e.what());
   } catch (const std::bad_alloc&) {
     try {
-      return record(h, FLOES_EINTERNAL, std::string(function) + ": out of memory");
+      return record(h, FLOES_EINTERNAL, (std::string(function) + ": out of memory").c_str());
     } catch (...) {
       return FLOES_EINTERNAL;
     }
   } catch (const std::exception& e) {
     try {
-      return record(h, FLOES_EINTERNAL, std::string(function) + ": internal error: " + e.what());
+      return record(h, FLOES_EINTERNAL,
+                    (std::string(function) + ": internal error: " + e.what()).c_str());
     } catch (...) {
       return FLOES_EINTERNAL;
     }
   } catch (...) {
     try {
-      return record(h, FLOES_EINTERNAL, std::string(function) + ": unknown internal error");
+      return record(h, FLOES_EINTERNAL,
+                    (std::string(function) + ": unknown internal error").c_str());
     } catch (...) {
       return FLOES_EINTERNAL;
     }
@@ -117,7 +123,9 @@ const char* floes_last_error(const floes_t* h) {
 
 int floes_set_error(floes_t* h, int code, const char* message) {
   if (!h) return code;
-  return guarded(h, "floes_set_error", [&] { return record(h, code, message ? message : ""); });
+  // Not through guarded(): message may be floes_last_error(h) itself.
+  if (message != h->error.c_str()) record(h, code, message ? message : "");
+  return code;
 }
 
 // ---- Initialize, run, finalize ----------------------------------------------------------
