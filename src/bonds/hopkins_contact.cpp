@@ -180,65 +180,33 @@ BondWorld HopkinsContact::world(const ElementStore& e, const Domain& domain, std
 }
 
 namespace {
-// Round to the nearest integer without a libm call (|t| < 2^51), so the pass vectorises.
-inline double round_nearest(double t) {
-  const double big = 6755399441055744.0;  // 1.5 * 2^52
-  return (t + big) - big;
-}
-}  // namespace
-
-void HopkinsContact::bond_pass(const ElementStore& e, const Domain& domain) {
-  const std::size_t nb = bonds_.size();
-  bfx_.resize(nb);
-  bfy_.resize(nb);
-  bti_.resize(nb);
-  btj_.resize(nb);
-  ok_.resize(nb);
-  const std::uint32_t* __restrict bi = bonds_.i.data();
-  const std::uint32_t* __restrict bj = bonds_.j.data();
-  const double* __restrict p1ix = bonds_.p1ix.data();
-  const double* __restrict p1iy = bonds_.p1iy.data();
-  const double* __restrict p2ix = bonds_.p2ix.data();
-  const double* __restrict p2iy = bonds_.p2iy.data();
-  const double* __restrict p1jx = bonds_.p1jx.data();
-  const double* __restrict p1jy = bonds_.p1jy.data();
-  const double* __restrict p2jx = bonds_.p2jx.data();
-  const double* __restrict p2jy = bonds_.p2jy.data();
-  const double* __restrict c1v = bonds_.chi1.data();
-  const double* __restrict c2v = bonds_.chi2.data();
-  const double* __restrict Lv = bonds_.width.data();
-  const double* __restrict knv = kn_.data();
-  const double* __restrict ksv = ks_.data();
-  const double* __restrict stv = sig_t_.data();
-  const double* __restrict scv = sig_c_.data();
-  const double* __restrict cnv = cn_.data();
-  const double* __restrict csv = cs_.data();
-  const double* __restrict X = e.x.data();
-  const double* __restrict Y = e.y.data();
-  const double* __restrict VX = e.vx.data();
-  const double* __restrict VY = e.vy.data();
-  const double* __restrict W = e.omega.data();
-  const double* __restrict C = cos_.data();
-  const double* __restrict S = sin_.data();
-  double* __restrict ofx = bfx_.data();
-  double* __restrict ofy = bfy_.data();
-  double* __restrict oti = bti_.data();
-  double* __restrict otj = btj_.data();
-  std::uint8_t* __restrict ok = ok_.data();
-  const double Lx = domain.length_x(), Ly = domain.length_y();
-  const double wx = domain.periodic_x ? 1.0 : 0.0, wy = domain.periodic_y ? 1.0 : 0.0;
-  const double iLx = 1.0 / Lx, iLy = 1.0 / Ly;
-  const double tphi = tan_phi_;
+// The bond mechanics of HopkinsContact::bond_pass on contiguous arrays (branch-free, so the
+// compiler vectorises it). In: body-frame end points, span, width, stiffnesses, strengths,
+// damping coefficients, and the gathered element values g (10 rows of nb: cos/sin of i and j,
+// x_j - x_i, y_j - y_i, v_j - v_i (x, y), omega_i, omega_j). Out: force on i, torques, flag.
+void bond_mechanics(std::size_t nb, const double* __restrict p1ix, const double* __restrict p1iy,
+                    const double* __restrict p2ix, const double* __restrict p2iy,
+                    const double* __restrict p1jx, const double* __restrict p1jy,
+                    const double* __restrict p2jx, const double* __restrict p2jy,
+                    const double* __restrict c1v, const double* __restrict c2v,
+                    const double* __restrict Lv, const double* __restrict knv,
+                    const double* __restrict ksv, const double* __restrict stv,
+                    const double* __restrict scv, const double* __restrict cnv,
+                    const double* __restrict csv, const double* __restrict gci,
+                    const double* __restrict gsi, const double* __restrict gcj,
+                    const double* __restrict gsj, const double* __restrict gdx,
+                    const double* __restrict gdy, const double* __restrict gvx,
+                    const double* __restrict gvy, const double* __restrict gwi,
+                    const double* __restrict gwj, double tphi, double* __restrict ofx,
+                    double* __restrict ofy, double* __restrict oti, double* __restrict otj,
+                    double* __restrict okd) {
   for (std::size_t b = 0; b < nb; ++b) {
-    const std::uint32_t i = bi[b], j = bj[b];
-    const double ci = C[i], si = S[i], cj = C[j], sj = S[j];
+    const double ci = gci[b], si = gsi[b], cj = gcj[b], sj = gsj[b];
     const double a1x = ci * p1ix[b] - si * p1iy[b], a1y = si * p1ix[b] + ci * p1iy[b];
     const double a2x = ci * p2ix[b] - si * p2iy[b], a2y = si * p2ix[b] + ci * p2iy[b];
     const double c1x = cj * p1jx[b] - sj * p1jy[b], c1y = sj * p1jx[b] + cj * p1jy[b];
     const double c2x = cj * p2jx[b] - sj * p2jy[b], c2y = sj * p2jx[b] + cj * p2jy[b];
-    double dx = X[j] - X[i], dy = Y[j] - Y[i];
-    dx -= wx * Lx * round_nearest(dx * iLx);  // nearest image (no-op when not periodic)
-    dy -= wy * Ly * round_nearest(dy * iLy);
+    const double dx = gdx[b], dy = gdy[b];
     const double s1x = dx + c1x - a1x, s1y = dy + c1y - a1y;
     const double s2x = dx + c2x - a2x, s2y = dy + c2y - a2y;
     double mx = a2x + c2x - a1x - c1x, my = a2y + c2y - a1y - c1y;
@@ -256,9 +224,10 @@ void HopkinsContact::bond_pass(const ElementStore& e, const Domain& domain) {
     const double n1 = sn1 + dn * x1, n2 = sn1 + dn * x2;
     const double t1 = ss1 + ds * x1, t2 = ss1 + ds * x2;
     const double st = stv[b], sc = scv[b];
-    const bool good = (n1 >= -st) & (n2 >= -st) & (n1 <= sc) & (n2 <= sc) &
-                      (std::abs(t1) <= tphi * (n1 + st)) & (std::abs(t2) <= tphi * (n2 + st));
-    ok[b] = good ? 1 : 0;
+    const double m1 = std::min(n1, n2), m2 = std::max(n1, n2);
+    const double e1 = tphi * (n1 + st) - std::abs(t1), e2 = tphi * (n2 + st) - std::abs(t2);
+    okd[b] = (m1 >= -st ? 1.0 : 0.0) * (m2 <= sc ? 1.0 : 0.0) * (e1 >= 0 ? 1.0 : 0.0) *
+             (e2 >= 0 ? 1.0 : 0.0);
     // closed-form force and torques over [chi1, chi2]
     const double d1 = x2 - x1, d2 = 0.5 * (x2 * x2 - x1 * x1);
     const double d3 = (x2 * x2 * x2 - x1 * x1 * x1) * (1.0 / 3.0);
@@ -277,8 +246,9 @@ void HopkinsContact::bond_pass(const ElementStore& e, const Domain& domain) {
     const double cx = 0.25 * (a1x + a2x + c1x + c2x) + 0.5 * dx;
     const double cy = 0.25 * (a1y + a2y + c1y + c2y) + 0.5 * dy;
     const double rjx = cx - dx, rjy = cy - dy;
-    const double vrx = (VX[j] - W[j] * rjy) - (VX[i] - W[i] * cy);
-    const double vry = (VY[j] + W[j] * rjx) - (VY[i] + W[i] * cx);
+    const double wi = gwi[b], wj = gwj[b];
+    const double vrx = gvx[b] - wj * rjy + wi * cy;
+    const double vry = gvy[b] + wj * rjx - wi * cx;
     const double root = std::sqrt(d1);
     const double cn = cnv[b] * root, cs = csv[b] * root;
     const double vb = vrx * bx + vry * by, vm = vrx * mx + vry * my;
@@ -292,6 +262,58 @@ void HopkinsContact::bond_pass(const ElementStore& e, const Domain& domain) {
     oti[b] = Ti;
     otj[b] = Tj;
   }
+}
+}  // namespace
+
+void HopkinsContact::bond_pass(const ElementStore& e, const Domain& domain) {
+  const std::size_t nb = bonds_.size();
+  bfx_.resize(nb);
+  bfy_.resize(nb);
+  bti_.resize(nb);
+  btj_.resize(nb);
+  ok_.resize(nb);
+  okd_.resize(nb);
+  gat_.resize(10 * nb);
+  // 1. gather the element values each bond needs into bond order (indexed loads only here)
+  {
+    const std::uint32_t* __restrict bi = bonds_.i.data();
+    const std::uint32_t* __restrict bj = bonds_.j.data();
+    const double* __restrict X = e.x.data();
+    const double* __restrict Y = e.y.data();
+    const double* __restrict VX = e.vx.data();
+    const double* __restrict VY = e.vy.data();
+    const double* __restrict W = e.omega.data();
+    const double* __restrict C = cos_.data();
+    const double* __restrict S = sin_.data();
+    double* __restrict g = gat_.data();
+    const bool px = domain.periodic_x, py = domain.periodic_y;
+    for (std::size_t b = 0; b < nb; ++b) {
+      const std::uint32_t i = bi[b], j = bj[b];
+      double dx = X[j] - X[i], dy = Y[j] - Y[i];
+      if (px) dx = domain.wrap_dx(dx);
+      if (py) dy = domain.wrap_dy(dy);
+      g[b] = C[i];
+      g[nb + b] = S[i];
+      g[2 * nb + b] = C[j];
+      g[3 * nb + b] = S[j];
+      g[4 * nb + b] = dx;
+      g[5 * nb + b] = dy;
+      g[6 * nb + b] = VX[j] - VX[i];
+      g[7 * nb + b] = VY[j] - VY[i];
+      g[8 * nb + b] = W[i];
+      g[9 * nb + b] = W[j];
+    }
+  }
+  // 2. the bond mechanics on contiguous arrays
+  const double* g = gat_.data();
+  bond_mechanics(nb, bonds_.p1ix.data(), bonds_.p1iy.data(), bonds_.p2ix.data(),
+                 bonds_.p2iy.data(), bonds_.p1jx.data(), bonds_.p1jy.data(), bonds_.p2jx.data(),
+                 bonds_.p2jy.data(), bonds_.chi1.data(), bonds_.chi2.data(), bonds_.width.data(),
+                 kn_.data(), ks_.data(), sig_t_.data(), sig_c_.data(), cn_.data(), cs_.data(), g,
+                 g + nb, g + 2 * nb, g + 3 * nb, g + 4 * nb, g + 5 * nb, g + 6 * nb, g + 7 * nb,
+                 g + 8 * nb, g + 9 * nb, tan_phi_, bfx_.data(), bfy_.data(), bti_.data(),
+                 btj_.data(), okd_.data());
+  for (std::size_t b = 0; b < nb; ++b) ok_[b] = okd_[b] != 0.0;
 }
 
 bool HopkinsContact::bond_scalar(const ElementStore& e, const Domain& domain, std::size_t b,

@@ -121,6 +121,7 @@ class HopkinsContact final : public ContactModel {
   std::vector<double> cos_, sin_, dA_, dr_;
   std::vector<double> bfx_, bfy_, bti_, btj_;  // per-bond force on i and torques
   std::vector<std::uint8_t> ok_;               // 1: the span ends satisfy every criterion
+  std::vector<double> okd_, gat_;              // bond-pass scratch (flags, gathered element values)
   double time_ = 0;
   double ridged_area_ = 0;
 };
