@@ -4,3 +4,9 @@
 # between output times; restarts from an incompatible configuration or version fail clearly.
 add_floes_test(restart_r1 SOURCES test_restart.cpp DEPS floes_driver floes_io floes_model
   LABELS regression TIMEOUT 120)
+
+# The same through the command line: `floes run --restart FILE`, exit codes and messages.
+add_floes_script_test(restart_cli
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_restart_cli.sh" "$<TARGET_FILE:floes>"
+          "${CMAKE_CURRENT_SOURCE_DIR}/restart_scene.yaml"
+  LABELS regression TIMEOUT 60)
