@@ -5,10 +5,12 @@
 # damped linear oscillator of reduced mass m_red = m/2, so
 #   restitution   e   = exp(-zeta pi / sqrt(1 - zeta^2))         = 0.3723 for zeta = 0.3
 #   contact time  t_c = pi / sqrt(kn / m_red (1 - zeta^2))       = 12.5 s for kn = 1e8 N/m
-# What to look at: the element velocities after the collision (+-0.1862 m/s), total
-# momentum (zero to round-off), and the sub-step count (n = ceil(dt_couple / dt_stable),
-# dt_stable = cfl sqrt(m_red / kn)). The work-precision sweep (scripts/work_precision.sh)
-# runs this scene at cfl 0.005-0.5 and compares e and t_c with the exact values.
+# What to look at: the element velocities after the collision (exact +-0.1862 m/s; this
+# run at cfl 0.1 gives +-0.1909, e 2.5 % high), total momentum (zero to round-off), and the
+# sub-step count (n = ceil(dt_couple / dt_stable), dt_stable = cfl sqrt(m_red / kn)).
+# The errors are first order in the sub-step: D2's 1 % needs cfl <= 0.02; the
+# work-precision sweep (scripts/work_precision.sh, docs/results/wp_README.md) runs 256
+# such pairs at cfl 0.005-0.5 and compares e and t_c with the exact values.
 run:
   name: "D2 two-disc collision, hooke"
   duration: 10 min
