@@ -113,6 +113,15 @@ std::vector<std::vector<double>*> flux_arrays(ThermoStage::ElementFluxes& f) {
           &f.sen,   &f.lwup,  &f.evap, &f.swnet, &f.albedo};
 }
 
+/// The last step's mass budget, in a fixed order.
+std::vector<double*> budget_terms(StepBudget& b) {
+  thermo::MassBudget& m = b.terms;
+  return {&m.growth_bottom, &m.growth_water,     &m.snow_ice,          &m.melt_top,
+          &m.melt_bottom,   &m.melt_lateral,     &m.sublimation,       &m.removed_ice,
+          &m.snowfall,      &m.snow_melt,        &m.snow_sublimation,  &m.snow_condensation,
+          &m.snow_lateral,  &m.removed_snow,     &b.mass_before,       &b.mass_after};
+}
+
 }  // namespace
 
 void Model::save_state(StateBundle& s) const {
@@ -223,6 +232,11 @@ void Model::save_state(StateBundle& s) const {
   s.reals["thermo.frazil"] = t.frazil;
   const auto fl = flux_arrays(t.fluxes);
   for (std::size_t k = 0; k < fl.size(); ++k) s.reals[std::string("thermo.flux.") + kFluxNames[k]] = *fl[k];
+  std::vector<double> budget;
+  for (double* v : budget_terms(t.budget)) budget.push_back(*v);
+  s.reals["thermo.budget"] = budget;
+  s.integers["thermo.budget.counts"] = {static_cast<std::int64_t>(t.budget.created),
+                                        static_cast<std::int64_t>(t.budget.removed_count)};
 }
 
 void Model::restore_state(const StateBundle& s) {
@@ -345,6 +359,12 @@ void Model::restore_state(const StateBundle& s) {
     for (std::size_t k = 0; k < fl.size(); ++k) {
       *fl[k] = r.reals_0_or(std::string("thermo.flux.") + kFluxNames[k], n);
     }
+    const auto terms = budget_terms(ts.budget);
+    const auto& bv = r.reals("thermo.budget", terms.size());
+    for (std::size_t k = 0; k < terms.size(); ++k) *terms[k] = bv[k];
+    const auto& bc = r.integers("thermo.budget.counts", 2);
+    ts.budget.created = static_cast<std::size_t>(bc[0]);
+    ts.budget.removed_count = static_cast<std::size_t>(bc[1]);
   }
 
   std::vector<std::uint8_t> mobile;

@@ -75,12 +75,14 @@ class ThermoStage {
   struct State {
     std::vector<double> sst, frazil;
     ElementFluxes fluxes;
+    StepBudget budget;
   };
-  State state() const { return {sst_, frazil_, fluxes_}; }
+  State state() const { return {sst_, frazil_, fluxes_, budget_}; }
   void restore(State s) {
     sst_ = std::move(s.sst);
     frazil_ = std::move(s.frazil);
     fluxes_ = std::move(s.fluxes);
+    budget_ = s.budget;
   }
   /// The choices that fix the state's layout ("model/atmosphere/ocean"), for restart checks.
   std::string layout() const {
