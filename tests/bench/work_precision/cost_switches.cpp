@@ -79,13 +79,13 @@ int main(int argc, char** argv) {
   const std::string common =
       "domain: {periodic_x: true, periodic_y: true}\n"
       "forcing: {wind: {kind: uniform, u: 10 m/s, v: 3 m/s}}\n";
-  const std::string dense =
-      common +
-      "grid: {nx: 10, ny: 10, dx: 10 km, dy: 8.660254037844386 km}\n"
-      "packing: {kind: hexagonal, radius: 1 km}\nice: {thickness: 1.5 m}\n";
+  const std::string dense = common +
+                            "grid: {nx: 10, ny: 10, dx: 10 km, dy: 8.660254037844386 km}\n"
+                            "packing: {kind: hexagonal, radius: 1 km}\nice: {thickness: 1.5 m}\n";
   const std::string sparse = common +
                              "grid: {nx: 20, ny: 20, dx: 10 km, dy: 10 km}\n"
-                             "packing: {kind: file, file: " + sparse_file + "}\n";
+                             "packing: {kind: file, file: " +
+                             sparse_file + "}\n";
   char dyn[256];
   std::snprintf(dyn, sizeof dyn, "latitude: 80, max_substep: %.17g", dt);
   char hooke[128];
@@ -96,18 +96,21 @@ int main(int argc, char** argv) {
            "}\ndynamics: {coriolis: " + cor + ", ocean_drag: " + drag + ", " + dyn + "}\n";
   };
   std::vector<Variant> vs = {
-      {"dense, all on (hooke, zero_layer, drag, Coriolis)", with(dense, "hooke", "zero_layer", "f_plane", "true")},
+      {"dense, all on (hooke, zero_layer, drag, Coriolis)",
+       with(dense, "hooke", "zero_layer", "f_plane", "true")},
       {"dense, contact none", with(dense, "none", "zero_layer", "f_plane", "true")},
       {"dense, thermo none", with(dense, "hooke", "none", "f_plane", "true")},
       {"dense, Coriolis none", with(dense, "hooke", "zero_layer", "none", "true")},
       {"dense, ocean drag off", with(dense, "hooke", "zero_layer", "f_plane", "false")},
       {"dense, Coriolis and drag off", with(dense, "hooke", "zero_layer", "none", "false")},
-      {"dense, everything off (contact, thermo, drag, Coriolis)", with(dense, "none", "none", "none", "false")},
+      {"dense, everything off (contact, thermo, drag, Coriolis)",
+       with(dense, "none", "none", "none", "false")},
       {"sparse free drift, hooke on", with(sparse, "hooke", "zero_layer", "f_plane", "true")},
       {"sparse free drift, contact none", with(sparse, "none", "zero_layer", "f_plane", "true")},
       // Thermodynamics alone (dynamics.enabled: false), one day of 1-hour coupling steps:
       {"dense, dynamics off, zero_layer (24 coupling steps)",
-       dense + "contact: {model: none}\nthermo: {model: zero_layer}\ndynamics: {enabled: false}\n", 24},
+       dense + "contact: {model: none}\nthermo: {model: zero_layer}\ndynamics: {enabled: false}\n",
+       24},
       {"dense, dynamics off, thermo none (24 coupling steps)",
        dense + "contact: {model: none}\nthermo: {model: none}\ndynamics: {enabled: false}\n", 24},
   };
@@ -125,26 +128,29 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "round %d of %d done\n", rep + 1, repeat);
   }
   const double base = median(vs[0].wall) / vs[0].element_steps;
-  std::printf("Sub-step %.3f s (hooke stable step of the dense pack at cfl 0.15), 1 hour in one "
-              "coupling step, median of %d runs each, variants run round-robin.\n\n",
-              dt, repeat);
-  std::printf("| variant | elements | sub-steps | wall per run, s | ns per element-step | vs all on |\n");
+  std::printf(
+      "Sub-step %.3f s (hooke stable step of the dense pack at cfl 0.15), 1 hour in one "
+      "coupling step, median of %d runs each, variants run round-robin.\n\n",
+      dt, repeat);
+  std::printf(
+      "| variant | elements | sub-steps | wall per run, s | ns per element-step | vs all on |\n");
   std::printf("|---|---:|---:|---:|---:|---:|\n");
   for (const Variant& v : vs) {
     const double w = median(v.wall);
     if (v.substeps == 0) continue;
     const double per = w / v.element_steps;
-    std::printf("| %s | %zu | %ld | %.3f | %.1f | %.2f |\n", v.name.c_str(), v.elements,
-                v.substeps, w, 1e9 * per, per / base);
+    std::printf("| %s | %zu | %ld | %.3f | %.1f | %.2f |\n", v.name.c_str(), v.elements, v.substeps,
+                w, 1e9 * per, per / base);
   }
   std::printf("\nThermodynamics alone, cost per element and coupling step:\n\n");
-  std::printf("| variant | elements | coupling steps | wall per run, s | us per element-coupling-step |\n");
+  std::printf(
+      "| variant | elements | coupling steps | wall per run, s | us per element-coupling-step |\n");
   std::printf("|---|---:|---:|---:|---:|\n");
   for (const Variant& v : vs) {
     if (v.substeps != 0) continue;
     const double w = median(v.wall);
-    std::printf("| %s | %zu | %d | %.4f | %.3f |\n", v.name.c_str(), v.elements,
-                v.coupling_steps, w, 1e6 * w / (static_cast<double>(v.elements) * v.coupling_steps));
+    std::printf("| %s | %zu | %d | %.4f | %.3f |\n", v.name.c_str(), v.elements, v.coupling_steps,
+                w, 1e6 * w / (static_cast<double>(v.elements) * v.coupling_steps));
   }
   return 0;
 }

@@ -122,15 +122,19 @@ void free_drift(int repeat) {
     }
   }
   const std::string file = write_file("free_drift.txt", rows);
-  std::printf("case,max_substep_s,substeps,elements,position_rel_error,speed_rel_error,"
-              "angle_rel_error,wall_s_median,wall_s_min,wall_s_max,element_steps_per_s\n");
+  std::printf(
+      "case,max_substep_s,substeps,elements,position_rel_error,speed_rel_error,"
+      "angle_rel_error,wall_s_median,wall_s_min,wall_s_max,element_steps_per_s\n");
   for (double dt : {10.0, 30.0, 60.0, 120.0, 300.0, 600.0, 1200.0, 1800.0, 3600.0}) {
     const std::string yaml =
         "grid: {nx: 40, ny: 40, dx: 10 km, dy: 10 km}\n"
-        "packing: {kind: file, file: " + file + "}\n"
+        "packing: {kind: file, file: " +
+        file +
+        "}\n"
         "thermo: {model: none}\ncontact: {model: none}\n"
         "forcing: {wind: {kind: uniform, u: 10 m/s, v: 0}}\n"
-        "dynamics: {coriolis: f_plane, latitude: 80, max_substep: " + std::to_string(dt) + "}\n";
+        "dynamics: {coriolis: f_plane, latitude: 80, max_substep: " +
+        std::to_string(dt) + "}\n";
     std::vector<double> walls;
     double pos_err = 0, speed_err = 0, angle_err = 0, esteps = 0;
     long substeps = 0;
@@ -152,8 +156,7 @@ void free_drift(int repeat) {
     }
     const double med = median(walls);
     std::printf("free_drift,%g,%ld,%zu,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e\n", dt, substeps, n,
-                pos_err, speed_err, angle_err, med,
-                *std::min_element(walls.begin(), walls.end()),
+                pos_err, speed_err, angle_err, med, *std::min_element(walls.begin(), walls.end()),
                 *std::max_element(walls.begin(), walls.end()), esteps / med);
     std::fflush(stdout);
     std::fprintf(stderr, "free_drift dt %g: position error %.2e, %.3f s\n", dt, pos_err, med);
@@ -183,10 +186,11 @@ void two_discs(int repeat) {
             std::to_string(area) + "\n";
   }
   const std::string file = write_file("two_discs.txt", rows);
-  std::printf("case,cfl,dt_s,dt_over_tc,substeps,elements,restitution_exact,"
-              "restitution_mean_rel_error,restitution_max_rel_error,contact_time_exact_s,"
-              "contact_time_mean_rel_error,contact_time_max_rel_error,wall_s_median,wall_s_min,"
-              "wall_s_max,element_steps_per_s\n");
+  std::printf(
+      "case,cfl,dt_s,dt_over_tc,substeps,elements,restitution_exact,"
+      "restitution_mean_rel_error,restitution_max_rel_error,contact_time_exact_s,"
+      "contact_time_mean_rel_error,contact_time_max_rel_error,wall_s_median,wall_s_min,"
+      "wall_s_max,element_steps_per_s\n");
   for (double cfl : {0.005, 0.01, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5}) {
     char yaml[1024];
     std::snprintf(yaml, sizeof yaml,
@@ -247,7 +251,8 @@ void two_discs(int repeat) {
         if (t1[k] < 0) throw Error("two_discs: a pair did not separate within 300 s");
         // e = -(v_b - v_a)_after / (v_b - v_a)_before, (v_b - v_a)_before = -1 m/s.
         const double en = e.vx[at[2 * k + 1]] - e.vx[at[2 * k]];
-        const double ee = std::fabs(en / e_exact - 1), te = std::fabs((t1[k] - t0[k]) / tc_exact - 1);
+        const double ee = std::fabs(en / e_exact - 1),
+                     te = std::fabs((t1[k] - t0[k]) / tc_exact - 1);
         e_mean += ee / npairs;
         tc_mean += te / npairs;
         e_max = std::max(e_max, ee);
@@ -255,13 +260,16 @@ void two_discs(int repeat) {
       }
     }
     const double med = median(walls);
-    std::printf("two_discs,%g,%.6e,%.6e,%ld,%zu,%.9f,%.6e,%.6e,%.9f,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e\n",
-                cfl, dt, dt / tc_exact, substeps, n, e_exact, e_mean, e_max, tc_exact, tc_mean,
-                tc_max, med, *std::min_element(walls.begin(), walls.end()),
-                *std::max_element(walls.begin(), walls.end()), esteps / med);
+    std::printf(
+        "two_discs,%g,%.6e,%.6e,%ld,%zu,%.9f,%.6e,%.6e,%.9f,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e\n", cfl,
+        dt, dt / tc_exact, substeps, n, e_exact, e_mean, e_max, tc_exact, tc_mean, tc_max, med,
+        *std::min_element(walls.begin(), walls.end()),
+        *std::max_element(walls.begin(), walls.end()), esteps / med);
     std::fflush(stdout);
-    std::fprintf(stderr, "two_discs cfl %g: e error mean %.2e max %.2e, t_c error mean %.2e max %.2e, %.3f s\n",
-                 cfl, e_mean, e_max, tc_mean, tc_max, med);
+    std::fprintf(
+        stderr,
+        "two_discs cfl %g: e error mean %.2e max %.2e, t_c error mean %.2e max %.2e, %.3f s\n", cfl,
+        e_mean, e_max, tc_mean, tc_max, med);
   }
 }
 
@@ -275,10 +283,11 @@ void stefan(int repeat) {
   const double exact =
       std::sqrt(h0 * h0 + 2 * p.k_ice * dT * t_end / (p.rho_ice * p.latent_fusion));
   const int columns = 1000;  // columns per timed run, so the time is measurable
-  std::printf("case,dt_s,steps,columns,h_100d_m,h_exact_m,rel_error,wall_s_median,wall_s_min,"
-              "wall_s_max,column_steps_per_s\n");
-  for (double dt : {600.0, 1800.0, 3600.0, 3 * 3600.0, 6 * 3600.0, 43200.0, 86400.0,
-                    2 * 86400.0, 5 * 86400.0}) {
+  std::printf(
+      "case,dt_s,steps,columns,h_100d_m,h_exact_m,rel_error,wall_s_median,wall_s_min,"
+      "wall_s_max,column_steps_per_s\n");
+  for (double dt : {600.0, 1800.0, 3600.0, 3 * 3600.0, 6 * 3600.0, 43200.0, 86400.0, 2 * 86400.0,
+                    5 * 86400.0}) {
     const long steps = std::lround(t_end / dt);
     std::vector<double> walls;
     double h = 0;
@@ -298,11 +307,10 @@ void stefan(int repeat) {
       h = cols[0].ice_volume;
     }
     const double med = median(walls);
-    std::printf("stefan_kernel,%g,%ld,%d,%.9f,%.9f,%.6e,%.6e,%.6e,%.6e,%.6e\n", dt, steps, columns,
-                h, exact, std::fabs(h / exact - 1), med,
-                *std::min_element(walls.begin(), walls.end()),
-                *std::max_element(walls.begin(), walls.end()),
-                static_cast<double>(steps) * columns / med);
+    std::printf(
+        "stefan_kernel,%g,%ld,%d,%.9f,%.9f,%.6e,%.6e,%.6e,%.6e,%.6e\n", dt, steps, columns, h,
+        exact, std::fabs(h / exact - 1), med, *std::min_element(walls.begin(), walls.end()),
+        *std::max_element(walls.begin(), walls.end()), static_cast<double>(steps) * columns / med);
     std::fflush(stdout);
     std::fprintf(stderr, "stefan dt %g: error %.2e, %.4f s\n", dt, std::fabs(h / exact - 1), med);
   }
@@ -313,7 +321,9 @@ void stefan(int repeat) {
   auto run_model = [&](double dt, double& wall) {
     const std::string yaml =
         "grid: {nx: 1, ny: 1, dx: 20 km, dy: 20 km}\n"
-        "packing: {kind: file, file: " + file + "}\n"
+        "packing: {kind: file, file: " +
+        file +
+        "}\n"
         "dynamics: {enabled: false}\ncontact: {model: none}\n"
         "thermo: {model: zero_layer, atmosphere: constant, atm: {sw_down: 0, lw_down: 215, "
         "t_air: 251.15, q_air: 0, snowfall: 0}, ocean: fixed, ocean_temperature: 271.35, "
@@ -328,8 +338,8 @@ void stefan(int repeat) {
   double wref;
   const double ref = run_model(300.0, wref);
   std::fprintf(stderr, "stefan scene reference (300 s): h = %.6f m\n", ref);
-  for (double dt : {600.0, 1800.0, 3600.0, 3 * 3600.0, 6 * 3600.0, 43200.0, 86400.0,
-                    2 * 86400.0, 5 * 86400.0}) {
+  for (double dt : {600.0, 1800.0, 3600.0, 3 * 3600.0, 6 * 3600.0, 43200.0, 86400.0, 2 * 86400.0,
+                    5 * 86400.0}) {
     std::vector<double> walls;
     double h = 0;
     for (int r = 0; r < repeat; ++r) {
@@ -359,9 +369,12 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--repeat") repeat = std::max(1, std::atoi(argv[i + 1]));
   }
   try {
-    if (which == "free_drift") free_drift(repeat);
-    else if (which == "two_discs") two_discs(repeat);
-    else if (which == "stefan") stefan(repeat);
+    if (which == "free_drift")
+      free_drift(repeat);
+    else if (which == "two_discs")
+      two_discs(repeat);
+    else if (which == "stefan")
+      stefan(repeat);
     else {
       std::fprintf(stderr, "wp_bench: unknown case '%s' (free_drift, two_discs, stefan)\n",
                    which.c_str());

@@ -28,9 +28,9 @@ using namespace floes;
 
 namespace {
 
-constexpr double kRhoIce = 917.0;     // kg m-3 (the model's ice density)
-constexpr double kRhoAirCa = 1.3 * 1.2e-3;  // rho_a C_a, kg m-3 (model defaults)
-constexpr double kRhoWCw = 1026.0 * 5.5e-3; // rho_w C_w, kg m-3 (model defaults)
+constexpr double kRhoIce = 917.0;            // kg m-3 (the model's ice density)
+constexpr double kRhoAirCa = 1.3 * 1.2e-3;   // rho_a C_a, kg m-3 (model defaults)
+constexpr double kRhoWCw = 1026.0 * 5.5e-3;  // rho_w C_w, kg m-3 (model defaults)
 
 std::string temp_file(const std::string& name, const std::string& text) {
   const std::string path = testing::TempDir() + name;
@@ -59,7 +59,9 @@ void free_drift(double tau, double rho_h_f, double& speed, double& angle) {
   angle = std::atan2(rho_h_f, kRhoWCw * speed);
 }
 
-double coriolis(double lat_deg) { return 2 * 7.292e-5 * std::sin(lat_deg * M_PI / 180.0); }
+double coriolis(double lat_deg) {
+  return 2 * 7.292e-5 * std::sin(lat_deg * M_PI / 180.0);
+}
 
 double max_speed(const ElementStore& e) {
   double v = 0;
@@ -184,14 +186,14 @@ TEST_P(ThinIceStrongWind, SingleElementDriftsAtTheAnalyticSpeed) {
   // analytic steady drift (speed and angle within 0.5 %), no overshoot of it at the end of
   // any coupling step, and the position against the converged spin-up trajectory.
   const double max_substep = GetParam().max_substep;
-  const std::string f =
-      temp_file("thin1.txt", "x y r thickness area\n100e3 100e3 5e3 0.05 1e8\n");
+  const std::string f = temp_file("thin1.txt", "x y r thickness area\n100e3 100e3 5e3 0.05 1e8\n");
   std::ostringstream y;
   y << "grid: {nx: 50, ny: 10, dx: 20 km, dy: 20 km}\n"
        "packing: {kind: file, file: "
-    << f << "}\nthermo: {model: none}\ncontact: {model: none}\n"
-            "forcing: {wind: {kind: uniform, u: 40 m/s, v: 0}}\n"
-            "dynamics: {coriolis: f_plane, latitude: 85, max_substep: "
+    << f
+    << "}\nthermo: {model: none}\ncontact: {model: none}\n"
+       "forcing: {wind: {kind: uniform, u: 40 m/s, v: 0}}\n"
+       "dynamics: {coriolis: f_plane, latitude: 85, max_substep: "
     << max_substep << "}\n";
   Model m(make_config(y.str()));
   const double tau = kRhoAirCa * 1600.0, rho_h = kRhoIce * 0.05, f_cor = coriolis(85.0);
@@ -211,8 +213,8 @@ TEST_P(ThinIceStrongWind, SingleElementDriftsAtTheAnalyticSpeed) {
   EXPECT_NEAR(speed, 0.6651, 5e-4);  // 0.05 m ice at 40 m/s: 1.7 % of the wind
   double dx, dy;
   reference_drift(tau, rho_h, f_cor, 2 * 86400.0, dx, dy);
-  const double err =
-      std::hypot(m.elements().x[0] - 100e3 - dx, m.elements().y[0] - 100e3 - dy) / std::hypot(dx, dy);
+  const double err = std::hypot(m.elements().x[0] - 100e3 - dx, m.elements().y[0] - 100e3 - dy) /
+                     std::hypot(dx, dy);
   EXPECT_LT(err, GetParam().position_tol) << "max_substep " << max_substep;
   std::printf("max_substep %6.0f s: speed/exact = %.6f, position error %.3e of %.1f km\n",
               max_substep, std::hypot(vx, vy) / speed, err, 1e-3 * std::hypot(dx, dy));
@@ -225,13 +227,13 @@ INSTANTIATE_TEST_SUITE_P(SubstepsUpTo5Minutes, ThinIceStrongWind,
                                            ThinIceCase{300.0, 3e-2}));
 
 // Known defect (kept disabled until src/forcing's half kick is fixed; then each of these
-// should hold the steady drift and 1 % in position): from rest, the
-// Newton-linearised drag of the first half kick has zero slope (D = rho_w C_w A |u_w - v0|
-// = 0 at v0 = u_w), so the first half kick is undamped: v = tau_a dt / (2 rho h) = 49 m/s
-// for dt = 1800 s. The drag brings it back within the coupling step, so the max_speed
-// guard (checked at the end of the coupling step) does not see it, but the element has
-// jumped ~90 km (position error 0.10 at 600 s, 0.43 at 1200 s). At 3600 s the jump takes
-// it off the grid and the remap stops.
+// should hold the steady drift and 1 % in position): from rest, the Newton-linearised drag
+// of the first half kick has zero slope (D = rho_w C_w A |u_w - v0| = 0 at v0 = u_w), so
+// the first half kick is undamped: v = tau_a dt / (2 rho h) = 49 m/s for dt = 1800 s. The
+// drag brings it back within the coupling step, so the max_speed guard (checked at the end
+// of the coupling step) does not see it, but the element has jumped ~110 km (position
+// error 0.10 at 600 s, 0.43 at 1200 s, 0.97 at 1800 s). At 3600 s the jump takes it off
+// the grid and the remap stops (docs/results/stability.md).
 INSTANTIATE_TEST_SUITE_P(DISABLED_SubstepsFrom10Minutes, ThinIceStrongWind,
                          ::testing::Values(ThinIceCase{600.0, 1e-2}, ThinIceCase{1200.0, 1e-2},
                                            ThinIceCase{1800.0, 1e-2}, ThinIceCase{3600.0, 1e-2}));
@@ -240,14 +242,15 @@ TEST(ThinIceStrongWind, TouchingPackDriftsAsOne) {
   // A periodic hexagonal pack of touching 0.05 m discs with hooke contacts: every element
   // feels the same forcing, so the pack drifts rigidly at the single-element answer and the
   // contacts stay idle (the sub-step is the contact-limited one).
-  Model m(make_config("grid: {nx: 8, ny: 8, dx: 1 km, dy: 1.0392304845413263 km}\n"
-                      "domain: {periodic_x: true, periodic_y: true}\n"
-                      "packing: {kind: hexagonal, radius: 300 m}\n"
-                      "ice: {thickness: 0.05 m}\n"
-                      "thermo: {model: none}\n"
-                      "contact: {model: hooke, hooke: {kn: 1e7, mu: 0.5}}\n"
-                      "forcing: {wind: {kind: uniform, u: 40 m/s, v: 0}}\n"
-                      "dynamics: {coriolis: f_plane, latitude: 85, cfl: 0.5}\n"));
+  Model m(
+      make_config("grid: {nx: 8, ny: 8, dx: 1 km, dy: 1.0392304845413263 km}\n"
+                  "domain: {periodic_x: true, periodic_y: true}\n"
+                  "packing: {kind: hexagonal, radius: 300 m}\n"
+                  "ice: {thickness: 0.05 m}\n"
+                  "thermo: {model: none}\n"
+                  "contact: {model: hooke, hooke: {kn: 1e7, mu: 0.5}}\n"
+                  "forcing: {wind: {kind: uniform, u: 40 m/s, v: 0}}\n"
+                  "dynamics: {coriolis: f_plane, latitude: 85, cfl: 0.5}\n"));
   double speed, angle;
   free_drift(kRhoAirCa * 1600.0, kRhoIce * 0.05 * coriolis(85.0), speed, angle);
   for (int k = 0; k < 12; ++k) m.advance(3600.0);
@@ -276,11 +279,14 @@ TEST(OverlappingStart, PackPushesItselfApartWithBoundedEnergy) {
     rows += std::to_string(40e3 + 1800.0 * k) + " 50e3 1000 1.0 3141592.653589793\n";
   }
   const std::string f = temp_file("overlap.txt", rows);
-  Model m(make_config("grid: {nx: 10, ny: 10, dx: 10 km, dy: 10 km}\n"
-                      "packing: {kind: file, file: " + f + "}\n"
-                      "thermo: {model: none}\n"
-                      "contact: {model: hooke, hooke: {kn: 1e7, damping_ratio: 0.5, mu: 0.3}}\n"
-                      "dynamics: {coriolis: f_plane, latitude: 80}\n"));
+  Model m(
+      make_config("grid: {nx: 10, ny: 10, dx: 10 km, dy: 10 km}\n"
+                  "packing: {kind: file, file: " +
+                  f +
+                  "}\n"
+                  "thermo: {model: none}\n"
+                  "contact: {model: hooke, hooke: {kn: 1e7, damping_ratio: 0.5, mu: 0.3}}\n"
+                  "dynamics: {coriolis: f_plane, latitude: 80}\n"));
   const double e0 = 5 * 0.5 * 1e7 * 200.0 * 200.0;
   double ke_max = 0;
   for (int k = 0; k < 48; ++k) {
@@ -310,11 +316,14 @@ TEST(OverlappingStart, GuardStopsWithElementPositionAndTime) {
   const std::string f = temp_file("blowup.txt",
                                   "x y r thickness area\n48e3 50e3 2000 1.0 1.2566e7\n"
                                   "50.4e3 50e3 2000 1.0 1.2566e7\n");
-  Model m(make_config("grid: {nx: 10, ny: 10, dx: 10 km, dy: 10 km}\n"
-                      "packing: {kind: file, file: " + f + "}\n"
-                      "thermo: {model: none}\n"
-                      "contact: {model: hooke, hooke: {kn: 1e12, damping_ratio: 0}}\n"
-                      "dynamics: {ocean_drag: false, coriolis: none, max_speed: 5 m/s}\n"));
+  Model m(
+      make_config("grid: {nx: 10, ny: 10, dx: 10 km, dy: 10 km}\n"
+                  "packing: {kind: file, file: " +
+                  f +
+                  "}\n"
+                  "thermo: {model: none}\n"
+                  "contact: {model: hooke, hooke: {kn: 1e12, damping_ratio: 0}}\n"
+                  "dynamics: {ocean_drag: false, coriolis: none, max_speed: 5 m/s}\n"));
   const std::int64_t id0 = m.elements().id[0], id1 = m.elements().id[1];
   try {
     m.advance(3600.0);
@@ -324,7 +333,8 @@ TEST(OverlappingStart, GuardStopsWithElementPositionAndTime) {
     std::smatch mt;
     ASSERT_TRUE(std::regex_search(
         msg, mt,
-        std::regex(R"(t = ([-0-9.e+]+) s: element id ([0-9]+) at \(x, y\) = \(([-0-9.e+]+), ([-0-9.e+]+)\))")))
+        std::regex(
+            R"(t = ([-0-9.e+]+) s: element id ([0-9]+) at \(x, y\) = \(([-0-9.e+]+), ([-0-9.e+]+)\))")))
         << msg;
     EXPECT_DOUBLE_EQ(std::stod(mt[1]), 3600.0);
     const std::int64_t id = std::stoll(mt[2]);
@@ -350,15 +360,18 @@ TEST(ElementRemoval, MidRunWithTheBudgetClosed) {
             " 5000 " + std::to_string(0.05 * (k + 1)) + " 0.05 1e8\n";
   }
   const std::string f = temp_file("removal.txt", rows);
-  Model m(make_config("grid: {nx: 10, ny: 10, dx: 20 km, dy: 20 km}\n"
-                      "domain: {periodic_x: true, periodic_y: true}\n"
-                      "packing: {kind: file, file: " + f + "}\n"
-                      "thermo: {model: zero_layer, ocean: fixed, ocean_temperature: 274.5 K, "
-                      "ocean_heat_flux_mode: prescribed, ocean_heat_flux: 300, "
-                      "a_min: 9.6e7, atm: {t_air: 270, lw_down: 300}}\n"
-                      "contact: {model: hooke, hooke: {kn: 1e7}}\n"
-                      "forcing: {wind: {kind: uniform, u: 8, v: 3}}\n"
-                      "dynamics: {coriolis: f_plane, latitude: 80}\n"));
+  Model m(
+      make_config("grid: {nx: 10, ny: 10, dx: 20 km, dy: 20 km}\n"
+                  "domain: {periodic_x: true, periodic_y: true}\n"
+                  "packing: {kind: file, file: " +
+                  f +
+                  "}\n"
+                  "thermo: {model: zero_layer, ocean: fixed, ocean_temperature: 274.5 K, "
+                  "ocean_heat_flux_mode: prescribed, ocean_heat_flux: 300, "
+                  "a_min: 9.6e7, atm: {t_air: 270, lw_down: 300}}\n"
+                  "contact: {model: hooke, hooke: {kn: 1e7}}\n"
+                  "forcing: {wind: {kind: uniform, u: 8, v: 3}}\n"
+                  "dynamics: {coriolis: f_plane, latitude: 80}\n"));
   auto store_mass = [&m]() {
     double s = 0;
     for (std::size_t i = 0; i < m.elements().size(); ++i) s += m.elements().mass[i];
@@ -385,10 +398,11 @@ TEST(ElementRemoval, MidRunWithTheBudgetClosed) {
     }
   }
   EXPECT_LE(worst, 1e-12);
-  EXPECT_EQ(removed, 16u);                  // all gone by the end
-  EXPECT_GE(removal_steps.size(), 6u);      // at many different steps ...
-  EXPECT_GT(*removal_steps.begin(), 0);     // ... none at the first one
+  EXPECT_EQ(removed, 16u);               // all gone by the end
+  EXPECT_GE(removal_steps.size(), 6u);   // at many different steps ...
+  EXPECT_GT(*removal_steps.begin(), 0);  // ... none at the first one
   EXPECT_NEAR((last_mass - first_mass - net) / first_mass, 0.0, 1e-11);
   std::printf("removal: %zu elements at %zu steps (first %d, last %d); worst step residual %.2e\n",
-              removed, removal_steps.size(), *removal_steps.begin(), *removal_steps.rbegin(), worst);
+              removed, removal_steps.size(), *removal_steps.begin(), *removal_steps.rbegin(),
+              worst);
 }
