@@ -23,8 +23,8 @@ void declare_restart_config(Schema& s) {
                "restart file names: <io.output_dir>/<prefix>.YYYY-MM-DD-SSSSS.nc");
 }
 
-RestartSchedule::RestartSchedule(const Config& c, const std::string& out_dir,
-                                 const DateTime& start, Calendar calendar)
+RestartSchedule::RestartSchedule(const Config& c, const std::string& out_dir, const DateTime& start,
+                                 Calendar calendar)
     : out_dir_(out_dir), start_(start), calendar_(calendar) {
   interval_ = c.get_double("restart.interval");
   at_end_ = c.get_bool("restart.at_end");
@@ -74,8 +74,7 @@ long RestartSchedule::first_step(const Model& model, double dt, long nsteps) con
   }
   if (first > nsteps) {
     throw Error(file_ + ": the restart time " + std::to_string(model.time()) +
-                " s is after the end of the run (run.duration = " +
-                std::to_string(nsteps * dt) +
+                " s is after the end of the run (run.duration = " + std::to_string(nsteps * dt) +
                 " s, counted from run.start); set run.duration to the end time of the whole run");
   }
   return first;

@@ -79,8 +79,9 @@ void write_restart(const std::string& path, const StateBundle& s) {
 
 StateBundle read_restart(const std::string& path) {
   if (!std::filesystem::exists(path)) {
-    throw InputError(path + ": restart file not found; give the path of a file written by a "
-                            "previous run (restart.file or --restart)");
+    throw InputError(path +
+                     ": restart file not found; give the path of a file written by a "
+                     "previous run (restart.file or --restart)");
   }
   int ncid = -1;
   {
@@ -140,9 +141,9 @@ StateBundle read_restart(const std::string& path) {
         auto& v = s.integers[name];
         v.resize(len);
         if (len > 0) {
-          nc::check(nc_get_vara_longlong(ncid, var, &start, &len,
-                                         reinterpret_cast<long long*>(v.data())),
-                    path, std::string("reading variable '") + name + "'");
+          nc::check(
+              nc_get_vara_longlong(ncid, var, &start, &len, reinterpret_cast<long long*>(v.data())),
+              path, std::string("reading variable '") + name + "'");
         }
       } else {
         throw InputError(path + ": variable '" + name +

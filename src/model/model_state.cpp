@@ -95,9 +95,9 @@ std::string layout_fingerprint(const Grid& grid, const Domain& d, const ContactM
                                bool neighbors, const ThermoStage& thermo, bool coupled,
                                bool dynamics, std::size_t walls) {
   std::ostringstream s;
-  s << "grid=" << grid.nx() << "x" << grid.ny() << ";domain=" << g17(d.xmin) << ","
-    << g17(d.xmax) << "," << g17(d.ymin) << "," << g17(d.ymax)
-    << ";periodic=" << (d.periodic_x ? "x" : "") << (d.periodic_y ? "y" : "")
+  s << "grid=" << grid.nx() << "x" << grid.ny() << ";domain=" << g17(d.xmin) << "," << g17(d.xmax)
+    << "," << g17(d.ymin) << "," << g17(d.ymax) << ";periodic=" << (d.periodic_x ? "x" : "")
+    << (d.periodic_y ? "y" : "")
     << ";contact=" << (contact ? std::string(contact->name()) : std::string("none"))
     << ";neighbors=" << (neighbors ? 1 : 0) << ";thermo=" << thermo.layout()
     << ";forcing=" << (coupled ? "coupled" : "analytic") << ";dynamics=" << (dynamics ? 1 : 0)
@@ -105,8 +105,8 @@ std::string layout_fingerprint(const Grid& grid, const Domain& d, const ContactM
   return s.str();
 }
 
-const char* const kFluxNames[] = {"melth", "meltw", "salt",  "swpen", "lat",
-                                  "sen",   "lwup",  "evap",  "swnet", "albedo"};
+const char* const kFluxNames[] = {"melth", "meltw", "salt", "swpen", "lat",
+                                  "sen",   "lwup",  "evap", "swnet", "albedo"};
 
 std::vector<std::vector<double>*> flux_arrays(ThermoStage::ElementFluxes& f) {
   return {&f.melth, &f.meltw, &f.salt, &f.swpen, &f.lat,
@@ -116,10 +116,10 @@ std::vector<std::vector<double>*> flux_arrays(ThermoStage::ElementFluxes& f) {
 /// The last step's mass budget, in a fixed order.
 std::vector<double*> budget_terms(StepBudget& b) {
   thermo::MassBudget& m = b.terms;
-  return {&m.growth_bottom, &m.growth_water,     &m.snow_ice,          &m.melt_top,
-          &m.melt_bottom,   &m.melt_lateral,     &m.sublimation,       &m.removed_ice,
-          &m.snowfall,      &m.snow_melt,        &m.snow_sublimation,  &m.snow_condensation,
-          &m.snow_lateral,  &m.removed_snow,     &b.mass_before,       &b.mass_after};
+  return {&m.growth_bottom, &m.growth_water, &m.snow_ice,         &m.melt_top,
+          &m.melt_bottom,   &m.melt_lateral, &m.sublimation,      &m.removed_ice,
+          &m.snowfall,      &m.snow_melt,    &m.snow_sublimation, &m.snow_condensation,
+          &m.snow_lateral,  &m.removed_snow, &b.mass_before,      &b.mass_after};
 }
 
 }  // namespace
@@ -231,7 +231,8 @@ void Model::save_state(StateBundle& s) const {
   s.reals["thermo.sst"] = t.sst;
   s.reals["thermo.frazil"] = t.frazil;
   const auto fl = flux_arrays(t.fluxes);
-  for (std::size_t k = 0; k < fl.size(); ++k) s.reals[std::string("thermo.flux.") + kFluxNames[k]] = *fl[k];
+  for (std::size_t k = 0; k < fl.size(); ++k)
+    s.reals[std::string("thermo.flux.") + kFluxNames[k]] = *fl[k];
   std::vector<double> budget;
   for (double* v : budget_terms(t.budget)) budget.push_back(*v);
   s.reals["thermo.budget"] = budget;
@@ -247,14 +248,14 @@ void Model::restore_state(const StateBundle& s) {
   }
   if (r.integer("restart_format") != kRestartFormat || r.text("floes_version") != FLOES_VERSION) {
     throw Error("restart written by floes " + r.text("floes_version") + " (restart format " +
-                std::to_string(r.integer("restart_format")) + "), this is floes " +
-                FLOES_VERSION + " (format " + std::to_string(kRestartFormat) +
+                std::to_string(r.integer("restart_format")) + "), this is floes " + FLOES_VERSION +
+                " (format " + std::to_string(kRestartFormat) +
                 "): an exact restart needs the same version; start the run again from its "
                 "initial state");
   }
-  const std::string layout = layout_fingerprint(grid_, domain_, contact_.get(),
-                                                neighbors_ != nullptr, *thermo_, coupled_,
-                                                dynamics_on_, walls_.size());
+  const std::string layout =
+      layout_fingerprint(grid_, domain_, contact_.get(), neighbors_ != nullptr, *thermo_, coupled_,
+                         dynamics_on_, walls_.size());
   if (r.text("layout") != layout) {
     throw Error("restart written for a different configuration: it has '" + r.text("layout") +
                 "', this configuration gives '" + layout +
@@ -368,7 +369,8 @@ void Model::restore_state(const StateBundle& s) {
   }
 
   std::vector<std::uint8_t> mobile;
-  for (std::int64_t v : r.integers("forcing.mobile")) mobile.push_back(static_cast<std::uint8_t>(v));
+  for (std::int64_t v : r.integers("forcing.mobile"))
+    mobile.push_back(static_cast<std::uint8_t>(v));
   if (!mobile.empty() && mobile.size() != n) {
     throw Error("restart entry 'forcing.mobile' has " + std::to_string(mobile.size()) +
                 " values, expected 0 or " + std::to_string(n));

@@ -31,7 +31,8 @@ using namespace floes;
 
 namespace {
 
-const std::string kScene = std::string(FLOES_SOURCE_DIR) + "/tests/regression/restart/restart_scene.yaml";
+const std::string kScene =
+    std::string(FLOES_SOURCE_DIR) + "/tests/regression/restart/restart_scene.yaml";
 
 void run(const std::string& out, std::vector<std::string> sets) {
   const Schema schema = build_schema();
@@ -99,7 +100,8 @@ std::map<std::string, std::vector<std::vector<double>>> history(const std::strin
     std::vector<double> all(nt * per);
     if (!all.empty()) EXPECT_EQ(nc_get_var_double(ncid, v, all.data()), NC_NOERR) << name;
     auto& recs = out[name];
-    for (size_t t = 0; t < nt; ++t) recs.emplace_back(all.begin() + t * per, all.begin() + (t + 1) * per);
+    for (size_t t = 0; t < nt; ++t)
+      recs.emplace_back(all.begin() + t * per, all.begin() + (t + 1) * per);
   }
   nc_close(ncid);
   return out;
@@ -221,8 +223,13 @@ TEST(RestartFile, RoundTripIsExact) {
     std::memcpy(&d, &bits, sizeof d);
     return d;
   }();
-  b.reals["a.values"] = {0.1, -0.0, 1e-310, std::numeric_limits<double>::infinity(),
-                         -std::numeric_limits<double>::max(), nan_payload, 1.0 / 3.0};
+  b.reals["a.values"] = {0.1,
+                         -0.0,
+                         1e-310,
+                         std::numeric_limits<double>::infinity(),
+                         -std::numeric_limits<double>::max(),
+                         nan_payload,
+                         1.0 / 3.0};
   b.reals["a.empty"] = {};
   b.integers["b.ids"] = {0, -1, std::numeric_limits<std::int64_t>::max(),
                          std::numeric_limits<std::int64_t>::min()};
