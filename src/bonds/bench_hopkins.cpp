@@ -4,8 +4,8 @@
 // Prints element-steps per second of the force passes alone and with the integrator.
 #include <CLI/CLI.hpp>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 
 #include "bonds/hopkins_contact.hpp"
 #include "bonds/lattice.hpp"
@@ -74,7 +74,9 @@ int main(int argc, char** argv) {
   std::printf("elements %zu, bonds %zu (intact %zu), pairs %zu, steps %ld\n", e.size(),
               c.bonds().size(), c.bonds().count_intact(), pairs.size(), steps);
   std::printf("force passes: %.3f s, %.2f M element-steps/s\n", t_force, es / t_force / 1e6);
-  std::printf("with integrator: %.3f s, %.2f M element-steps/s (wall); CPU time %.3f s, %.2f M "
-              "element-steps/s\n", total, es / total / 1e6, cpu, es / cpu / 1e6);
+  std::printf(
+      "with integrator: %.3f s, %.2f M element-steps/s (wall); CPU time %.3f s, %.2f M "
+      "element-steps/s\n",
+      total, es / total / 1e6, cpu, es / cpu / 1e6);
   return 0;
 }

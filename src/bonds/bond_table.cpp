@@ -13,8 +13,8 @@ std::size_t BondTable::count_intact() const {
 }
 
 void BondTable::push_back_raw() {
-  for (auto* v : {&width, &thickness, &rest_length, &p1ix, &p1iy, &p2ix, &p2iy, &p1jx, &p1jy,
-                  &p2jx, &p2jy, &chi1, &chi2})
+  for (auto* v : {&width, &thickness, &rest_length, &p1ix, &p1iy, &p2ix, &p2iy, &p1jx, &p1jy, &p2jx,
+                  &p2jy, &chi1, &chi2})
     v->push_back(0.0);
   id_i.push_back(-1);
   id_j.push_back(-1);
@@ -103,8 +103,14 @@ std::size_t BondTable::create_by_gap(const ElementStore& e, const Domain& domain
   }
   // periodic directions use the domain as the binning box so images wrap onto cells
   const bool px = domain.periodic_x, py = domain.periodic_y;
-  if (px) { xmin = domain.xmin; xmax = domain.xmax; }
-  if (py) { ymin = domain.ymin; ymax = domain.ymax; }
+  if (px) {
+    xmin = domain.xmin;
+    xmax = domain.xmax;
+  }
+  if (py) {
+    ymin = domain.ymin;
+    ymax = domain.ymax;
+  }
   const long nx = std::max(1L, static_cast<long>((xmax - xmin) / cell));
   const long ny = std::max(1L, static_cast<long>((ymax - ymin) / cell));
   const double cwx = (xmax - xmin) / nx + 1e-300, cwy = (ymax - ymin) / ny + 1e-300;
@@ -122,8 +128,14 @@ std::size_t BondTable::create_by_gap(const ElementStore& e, const Domain& domain
     for (long oy = -1; oy <= 1; ++oy)
       for (long ox = -1; ox <= 1; ++ox) {
         long cx = bx + ox, cy = by + oy;
-        if (px) cx = (cx + nx) % nx; else if (cx < 0 || cx >= nx) continue;
-        if (py) cy = (cy + ny) % ny; else if (cy < 0 || cy >= ny) continue;
+        if (px)
+          cx = (cx + nx) % nx;
+        else if (cx < 0 || cx >= nx)
+          continue;
+        if (py)
+          cy = (cy + ny) % ny;
+        else if (cy < 0 || cy >= ny)
+          continue;
         // on small periodic grids a cell can be visited twice; add() is guarded by find()
         for (std::size_t b : bins[cy * nx + cx]) {
           if (b <= a) continue;
@@ -180,8 +192,8 @@ void BondTable::compact() {
       id_j[w] = id_j[k];
       i[w] = i[k];
       j[w] = j[k];
-      for (auto* v : {&width, &thickness, &rest_length, &p1ix, &p1iy, &p2ix, &p2iy, &p1jx,
-                      &p1jy, &p2jx, &p2jy, &chi1, &chi2})
+      for (auto* v : {&width, &thickness, &rest_length, &p1ix, &p1iy, &p2ix, &p2iy, &p1jx, &p1jy,
+                      &p2jx, &p2jy, &chi1, &chi2})
         (*v)[w] = (*v)[k];
       intact[w] = 1;
     }
@@ -193,8 +205,8 @@ void BondTable::compact() {
   i.resize(w);
   j.resize(w);
   intact.resize(w);
-  for (auto* v : {&width, &thickness, &rest_length, &p1ix, &p1iy, &p2ix, &p2iy, &p1jx, &p1jy,
-                  &p2jx, &p2jy, &chi1, &chi2})
+  for (auto* v : {&width, &thickness, &rest_length, &p1ix, &p1iy, &p2ix, &p2iy, &p1jx, &p1jy, &p2jx,
+                  &p2jy, &chi1, &chi2})
     v->resize(w);
   rebuild_lookup();
   ++version_;
@@ -212,9 +224,15 @@ void BondTable::record(const BondBreakEvent& ev) {
     return;
   }
   switch (ev.mode) {
-    case BondFailureMode::Tension: ++counts_.full_tension; break;
-    case BondFailureMode::Compression: ++counts_.full_compression; break;
-    default: ++counts_.full_shear; break;
+    case BondFailureMode::Tension:
+      ++counts_.full_tension;
+      break;
+    case BondFailureMode::Compression:
+      ++counts_.full_compression;
+      break;
+    default:
+      ++counts_.full_shear;
+      break;
   }
 }
 

@@ -29,11 +29,11 @@ struct BondSpec {
 
 /// One recorded failure (partial or full) of a bond.
 struct BondBreakEvent {
-  double time = 0;                                 // model time of the sub-step, s
-  double x = 0, y = 0;                             // where the failing end moved to, m
-  BondFailureMode mode = BondFailureMode::None;    // tension, compression or shear
-  std::int64_t id_i = -1, id_j = -1;               // global ids (id_i < id_j)
-  bool full = false;                               // true: the bond broke completely
+  double time = 0;                               // model time of the sub-step, s
+  double x = 0, y = 0;                           // where the failing end moved to, m
+  BondFailureMode mode = BondFailureMode::None;  // tension, compression or shear
+  std::int64_t id_i = -1, id_j = -1;             // global ids (id_i < id_j)
+  bool full = false;                             // true: the bond broke completely
 };
 
 /// Failure counts since the start (or the last reset_counts()).
@@ -53,8 +53,8 @@ class BondTable {
   std::vector<double> rest_length;       // l0 = |x_j - x_i| at creation, m
   // End points in the body frames: p1 and p2 of element i and of element j, m.
   std::vector<double> p1ix, p1iy, p2ix, p2iy, p1jx, p1jy, p2jx, p2jy;
-  std::vector<double> chi1, chi2;        // intact span, 0 <= chi1 <= chi2 <= 1
-  std::vector<std::uint8_t> intact;      // 1 while the bond holds, 0 once broken
+  std::vector<double> chi1, chi2;    // intact span, 0 <= chi1 <= chi2 <= 1
+  std::vector<std::uint8_t> intact;  // 1 while the bond holds, 0 once broken
 
   std::size_t size() const { return id_i.size(); }
   /// Bonds that still hold.

@@ -20,13 +20,13 @@ struct ElasticResponse {
   double nu = 0;            // 1
   double E = 0;             // E_2d / mean bond thickness, Pa
   std::size_t relax_steps = 0;
-  double residual = 0;      // max |F| / (largest bond force) after relaxation
+  double residual = 0;  // max |F| / (largest bond force) after relaxation
 };
 
 struct ElasticTestSpec {
-  double strain = 1e-5;         // eps, 1 (small: the response is linear)
+  double strain = 1e-5;  // eps, 1 (small: the response is linear)
   std::size_t max_steps = 200000;
-  double tolerance = 1e-7;      // stop when max |F| < tolerance * largest bond force
+  double tolerance = 1e-7;  // stop when max |F| < tolerance * largest bond force
 };
 
 /// `elements` and `bonds` describe the packing in the doubly periodic `domain`; they are

@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
   app.add_option("--h", h, "ice thickness, m");
   app.add_option("--spacing", spacing, "hexagonal lattice spacing d, m");
   app.add_option("--n", n, "hexagonal lattice size n x n (n even)");
-  app.add_option("--calibration", calib, "hexagonal or direct")->check(CLI::IsMember({"hexagonal", "direct"}));
+  app.add_option("--calibration", calib, "hexagonal or direct")
+      ->check(CLI::IsMember({"hexagonal", "direct"}));
   app.add_option("--packing", packing, "packing file: x y r per line (m)");
   app.add_option("--box", box, "periodic box of the packing: xmin ymin xmax ymax (m)")->expected(4);
   app.add_option("--gap", gap, "bond discs closer than gap * min(r_i, r_j)");
@@ -53,9 +54,10 @@ int main(int argc, char** argv) {
       c.bonds().create_from_edges(e, dom, lat.edges);
       if (p.calibration == BondCalibration::Hexagonal) {
         const HexCalibrated k = hexagonal_bond_stiffness(E, nu, h, spacing / std::sqrt(3.0));
-        std::printf("hexagonal calibration: k_n = %.6g N m-2, k_s = %.6g N m-2 "
-                    "(E_b = %.6g Pa, G_b = %.6g Pa at l0 = %g m, L = l0/sqrt3)\n",
-                    k.k_n, k.k_s, k.k_n * spacing / h, k.k_s * spacing / h, spacing);
+        std::printf(
+            "hexagonal calibration: k_n = %.6g N m-2, k_s = %.6g N m-2 "
+            "(E_b = %.6g Pa, G_b = %.6g Pa at l0 = %g m, L = l0/sqrt3)\n",
+            k.k_n, k.k_s, k.k_n * spacing / h, k.k_s * spacing / h, spacing);
       }
     } else {
       if (box.size() != 4) throw Error("--packing needs --box xmin ymin xmax ymax");
@@ -66,7 +68,8 @@ int main(int argc, char** argv) {
       int ln = 0;
       while (std::getline(in, line)) {
         ++ln;
-        for (char& ch : line) if (ch == ',') ch = ' ';
+        for (char& ch : line)
+          if (ch == ',') ch = ' ';
         std::istringstream ss(line);
         double x, y, r;
         if (!(ss >> x >> y >> r)) {
@@ -74,7 +77,9 @@ int main(int argc, char** argv) {
           throw InputError(packing + ":" + std::to_string(ln) + ": expected 'x y r'");
         }
         ElementInit ei;
-        ei.x = x; ei.y = y; ei.radius = r;
+        ei.x = x;
+        ei.y = y;
+        ei.radius = r;
         ei.ice_area = 3.14159265358979 * r * r;
         ei.ice_volume = ei.ice_area * h;
         e.add(ei);

@@ -52,8 +52,7 @@ void HopkinsContact::declare_config(Schema& s) {
                "Coulomb friction coefficient of unbonded contacts");
   s.add_double(k + "c_r", 2.6e4, "N m-2", 0.0, std::nullopt,
                "ridging strength per unit thickness: P_r = c_r h_r (N m-1)");
-  s.add_double(k + "zeta_c", 0.2, "1", 0.0, 1.0,
-               "normal damping ratio of unbonded contacts");
+  s.add_double(k + "zeta_c", 0.2, "1", 0.0, 1.0, "normal damping ratio of unbonded contacts");
   s.add_bool(k + "ridging", true, "plastic overlap of unbonded contacts is turned into thickness");
   s.add_double(k + "bond_gap", 0.01, "1", 0.0, std::nullopt,
                "random packings: discs closer than bond_gap * min(r_i, r_j) are bonded at start");
@@ -69,8 +68,8 @@ HopkinsParams HopkinsContact::params_from_config(const Config& c) {
   p.sigma_t0 = c.get_double(k + "sigma_t0");
   p.sigma_c0 = c.get_double(k + "sigma_c0");
   p.friction_angle = c.get_double(k + "friction_angle") * constants::kPi / 180.0;
-  p.strength = c.get_string(k + "strength") == "power_law" ? StrengthLaw::PowerLaw
-                                                           : StrengthLaw::Constant;
+  p.strength =
+      c.get_string(k + "strength") == "power_law" ? StrengthLaw::PowerLaw : StrengthLaw::Constant;
   p.strength_h_ref = c.get_double(k + "strength_h_ref");
   p.strength_exponent = c.get_double(k + "strength_exponent");
   p.zeta_b = c.get_double(k + "zeta_b");
@@ -100,7 +99,8 @@ BondStiffness HopkinsContact::stiffness(std::size_t b) const {
 BondStrength HopkinsContact::strength(std::size_t b) const {
   const double h = bonds_.thickness[b];
   double f = h;  // sigma = sigma_0 h_b
-  if (p_.strength == StrengthLaw::PowerLaw) f *= std::pow(h / p_.strength_h_ref, p_.strength_exponent);
+  if (p_.strength == StrengthLaw::PowerLaw)
+    f *= std::pow(h / p_.strength_h_ref, p_.strength_exponent);
   return {p_.sigma_t0 * f, p_.sigma_c0 * f, tan_phi_};
 }
 
@@ -121,7 +121,9 @@ void HopkinsContact::refresh_bond_constants(const ElementStore& e) {
     sig_c_[b] = s.sigma_c;
     const std::uint32_t i = bonds_.i[b], j = bonds_.j[b];
     const bool fi = e.is_fixed(i), fj = e.is_fixed(j);
-    const double m_red = fi ? e.mass[j] : fj ? e.mass[i] : e.mass[i] * e.mass[j] / (e.mass[i] + e.mass[j]);
+    const double m_red = fi   ? e.mass[j]
+                         : fj ? e.mass[i]
+                              : e.mass[i] * e.mass[j] / (e.mass[i] + e.mass[j]);
     cn_[b] = 2.0 * p_.zeta_b * std::sqrt(m_red * k.k_n * bonds_.width[b]);
     cs_[b] = 2.0 * p_.zeta_b * std::sqrt(m_red * k.k_s * bonds_.width[b]);
   }
@@ -148,7 +150,8 @@ void HopkinsContact::on_rebuild(const ElementStore& e, const PairList& pairs) {
       auto it = old.find(keys_[k]);
       if (it != old.end()) hist_[k] = it->second;
     }
-    if (bonds_.size()) pair_bond_[k] = static_cast<std::int32_t>(bonds_.find(keys_[k].lo, keys_[k].hi));
+    if (bonds_.size())
+      pair_bond_[k] = static_cast<std::int32_t>(bonds_.find(keys_[k].lo, keys_[k].hi));
   }
 }
 
@@ -184,22 +187,18 @@ namespace {
 // compiler vectorises it). In: body-frame end points, span, width, stiffnesses, strengths,
 // damping coefficients, and the gathered element values g (10 rows of nb: cos/sin of i and j,
 // x_j - x_i, y_j - y_i, v_j - v_i (x, y), omega_i, omega_j). Out: force on i, torques, flag.
-void bond_mechanics(std::size_t nb, const double* __restrict p1ix, const double* __restrict p1iy,
-                    const double* __restrict p2ix, const double* __restrict p2iy,
-                    const double* __restrict p1jx, const double* __restrict p1jy,
-                    const double* __restrict p2jx, const double* __restrict p2jy,
-                    const double* __restrict c1v, const double* __restrict c2v,
-                    const double* __restrict Lv, const double* __restrict knv,
-                    const double* __restrict ksv, const double* __restrict stv,
-                    const double* __restrict scv, const double* __restrict cnv,
-                    const double* __restrict csv, const double* __restrict gci,
-                    const double* __restrict gsi, const double* __restrict gcj,
-                    const double* __restrict gsj, const double* __restrict gdx,
-                    const double* __restrict gdy, const double* __restrict gvx,
-                    const double* __restrict gvy, const double* __restrict gwi,
-                    const double* __restrict gwj, double tphi, double* __restrict ofx,
-                    double* __restrict ofy, double* __restrict oti, double* __restrict otj,
-                    double* __restrict okd) {
+void bond_mechanics(
+    std::size_t nb, const double* __restrict p1ix, const double* __restrict p1iy,
+    const double* __restrict p2ix, const double* __restrict p2iy, const double* __restrict p1jx,
+    const double* __restrict p1jy, const double* __restrict p2jx, const double* __restrict p2jy,
+    const double* __restrict c1v, const double* __restrict c2v, const double* __restrict Lv,
+    const double* __restrict knv, const double* __restrict ksv, const double* __restrict stv,
+    const double* __restrict scv, const double* __restrict cnv, const double* __restrict csv,
+    const double* __restrict gci, const double* __restrict gsi, const double* __restrict gcj,
+    const double* __restrict gsj, const double* __restrict gdx, const double* __restrict gdy,
+    const double* __restrict gvx, const double* __restrict gvy, const double* __restrict gwi,
+    const double* __restrict gwj, double tphi, double* __restrict ofx, double* __restrict ofy,
+    double* __restrict oti, double* __restrict otj, double* __restrict okd) {
   for (std::size_t b = 0; b < nb; ++b) {
     const double ci = gci[b], si = gsi[b], cj = gcj[b], sj = gsj[b];
     const double a1x = ci * p1ix[b] - si * p1iy[b], a1y = si * p1ix[b] + ci * p1iy[b];
@@ -306,13 +305,13 @@ void HopkinsContact::bond_pass(const ElementStore& e, const Domain& domain) {
   }
   // 2. the bond mechanics on contiguous arrays
   const double* g = gat_.data();
-  bond_mechanics(nb, bonds_.p1ix.data(), bonds_.p1iy.data(), bonds_.p2ix.data(),
-                 bonds_.p2iy.data(), bonds_.p1jx.data(), bonds_.p1jy.data(), bonds_.p2jx.data(),
-                 bonds_.p2jy.data(), bonds_.chi1.data(), bonds_.chi2.data(), bonds_.width.data(),
-                 kn_.data(), ks_.data(), sig_t_.data(), sig_c_.data(), cn_.data(), cs_.data(), g,
-                 g + nb, g + 2 * nb, g + 3 * nb, g + 4 * nb, g + 5 * nb, g + 6 * nb, g + 7 * nb,
-                 g + 8 * nb, g + 9 * nb, tan_phi_, bfx_.data(), bfy_.data(), bti_.data(),
-                 btj_.data(), okd_.data());
+  bond_mechanics(nb, bonds_.p1ix.data(), bonds_.p1iy.data(), bonds_.p2ix.data(), bonds_.p2iy.data(),
+                 bonds_.p1jx.data(), bonds_.p1jy.data(), bonds_.p2jx.data(), bonds_.p2jy.data(),
+                 bonds_.chi1.data(), bonds_.chi2.data(), bonds_.width.data(), kn_.data(),
+                 ks_.data(), sig_t_.data(), sig_c_.data(), cn_.data(), cs_.data(), g, g + nb,
+                 g + 2 * nb, g + 3 * nb, g + 4 * nb, g + 5 * nb, g + 6 * nb, g + 7 * nb, g + 8 * nb,
+                 g + 9 * nb, tan_phi_, bfx_.data(), bfy_.data(), bti_.data(), btj_.data(),
+                 okd_.data());
   for (std::size_t b = 0; b < nb; ++b) ok_[b] = okd_[b] != 0.0;
 }
 
@@ -439,7 +438,9 @@ void HopkinsContact::add_forces(ElementStore& e, const PairList& pairs, const Do
     const double hi = fi ? e.thickness(j) : e.thickness(i);
     const double hj = fj ? e.thickness(i) : e.thickness(j);
     const HopkinsContactGeometry g = hopkins_contact_geometry(cp_, ri, rj, hi, hj);
-    const double m_red = fi ? e.mass[j] : fj ? e.mass[i] : e.mass[i] * e.mass[j] / (e.mass[i] + e.mass[j]);
+    const double m_red = fi   ? e.mass[j]
+                         : fj ? e.mass[i]
+                              : e.mass[i] * e.mass[j] / (e.mass[i] + e.mass[j]);
     const ContactForce F = hopkins_contact_force(cp_, g, kin, ri, rj, m_red, dt, h);
     fx[i] += F.fx;
     fy[i] += F.fy;
@@ -473,7 +474,8 @@ void HopkinsContact::after_substep(ElementStore& e, const PairList& pairs, const
     if (fi && fj) continue;
     const double hi = fi ? e.thickness(j) : e.thickness(i);
     const double hj = fj ? e.thickness(i) : e.thickness(j);
-    const HopkinsContactGeometry g = hopkins_contact_geometry(cp_, e.radius[i], e.radius[j], hi, hj);
+    const HopkinsContactGeometry g =
+        hopkins_contact_geometry(cp_, e.radius[i], e.radius[j], hi, hj);
     const double dA = hopkins_ridge_area_loss(g, rs - std::sqrt(d2), hist_[k]);
     if (dA <= 0) continue;
     if (!any) {

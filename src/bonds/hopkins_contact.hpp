@@ -23,28 +23,29 @@ enum class StrengthLaw { Constant, PowerLaw };
 
 /// Parameters of the hopkins contact model (config keys contact.hopkins.*).
 struct HopkinsParams {
-  double E = 1.0e9;      // continuum Young's modulus of the ice, Pa
-  double nu = 0.3;       // continuum Poisson ratio, 1
+  double E = 1.0e9;  // continuum Young's modulus of the ice, Pa
+  double nu = 0.3;   // continuum Poisson ratio, 1
   BondCalibration calibration = BondCalibration::Hexagonal;
-  double sigma_t0 = 5.0e5;   // tensile strength, Pa (sigma_t = sigma_t0 h_b, N m-1)
-  double sigma_c0 = 2.5e6;   // compressive strength, Pa
+  double sigma_t0 = 5.0e5;  // tensile strength, Pa (sigma_t = sigma_t0 h_b, N m-1)
+  double sigma_c0 = 2.5e6;  // compressive strength, Pa
   double friction_angle = 0.5235987755982988;  // Mohr-Coulomb friction angle phi, rad
   StrengthLaw strength = StrengthLaw::Constant;
-  double strength_h_ref = 1.0;       // reference thickness of the power law, m
-  double strength_exponent = -0.5;   // n in sigma = sigma_0 (h_b / h_ref)^n, 1
-  double zeta_b = 0.2;   // bond damping ratio of the pair's critical damping, 1
-  double chi_eps = 1e-3; // the bond breaks when chi2 - chi1 < chi_eps, 1
-  bool failure = true;   // false: bonds never fail (calibration, elastic tests)
-  double mu = 0.5;       // Coulomb friction of unbonded contacts, 1
-  double c_r = 2.6e4;    // ridging strength per unit thickness, N m-2
-  double zeta_c = 0.2;   // damping ratio of unbonded contacts, 1
-  bool ridging = true;   // false: unbonded contacts stay elastic (no cap, no plastic overlap)
+  double strength_h_ref = 1.0;      // reference thickness of the power law, m
+  double strength_exponent = -0.5;  // n in sigma = sigma_0 (h_b / h_ref)^n, 1
+  double zeta_b = 0.2;              // bond damping ratio of the pair's critical damping, 1
+  double chi_eps = 1e-3;            // the bond breaks when chi2 - chi1 < chi_eps, 1
+  bool failure = true;              // false: bonds never fail (calibration, elastic tests)
+  double mu = 0.5;                  // Coulomb friction of unbonded contacts, 1
+  double c_r = 2.6e4;               // ridging strength per unit thickness, N m-2
+  double zeta_c = 0.2;              // damping ratio of unbonded contacts, 1
+  bool ridging = true;     // false: unbonded contacts stay elastic (no cap, no plastic overlap)
   double bond_gap = 0.01;  // random packings: bond discs with gap < bond_gap min(r_i, r_j), 1
 
   double shear_modulus() const { return E / (2.0 * (1.0 + nu)); }  // Pa
   /// Kernel parameters; without ridging the contact is purely elastic (no P_r cap).
   HopkinsContactParams contact_params() const {
-    return {E, shear_modulus(), ridging ? c_r : std::numeric_limits<double>::infinity(), mu, zeta_c};
+    return {E, shear_modulus(), ridging ? c_r : std::numeric_limits<double>::infinity(), mu,
+            zeta_c};
   }
 };
 

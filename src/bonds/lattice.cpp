@@ -43,7 +43,8 @@ HexLattice make_hex_lattice(ElementStore& e, const HexLatticeSpec& s) {
       const long up_left = (r % 2) ? c : c - 1;
       const long nb[3] = {idx(r, c + 1), idx(r + 1, up_left), idx(r + 1, up_left + 1)};
       for (long o : nb)
-        if (o >= 0 && o != me) out.edges.push_back({static_cast<std::size_t>(me), static_cast<std::size_t>(o), L});
+        if (o >= 0 && o != me)
+          out.edges.push_back({static_cast<std::size_t>(me), static_cast<std::size_t>(o), L});
     }
   return out;
 }

@@ -21,8 +21,8 @@ struct HexLatticeSpec {
 };
 
 struct HexLattice {
-  Domain domain;                 // the box (periodic where asked; else the bounding box + d)
-  std::vector<BondSpec> edges;   // nearest-neighbour pairs with L = d / sqrt3
+  Domain domain;                // the box (periodic where asked; else the bounding box + d)
+  std::vector<BondSpec> edges;  // nearest-neighbour pairs with L = d / sqrt3
 };
 
 /// Append the lattice to `e` (mobile discs, radius d/2, area (sqrt3/2) d^2, volume h times

@@ -66,7 +66,9 @@ void HertzContact::add_forces(ElementStore& e, const PairList& pairs, const Doma
     const double vn = dvx * nx + dvy * ny;
     const double vt = dvx * tx + dvy * ty - (e.omega[i] * e.radius[i] + e.omega[j] * e.radius[j]);
     const bool fi = e.is_fixed(i), fj = e.is_fixed(j);
-    const double m_red = fi ? e.mass[j] : fj ? e.mass[i] : e.mass[i] * e.mass[j] / (e.mass[i] + e.mass[j]);
+    const double m_red = fi   ? e.mass[j]
+                         : fj ? e.mass[i]
+                              : e.mass[i] * e.mass[j] / (e.mass[i] + e.mass[j]);
     const double kn_tan = 2.0 * es * a;  // dF_n/d delta, N m-1
     double fn = (4.0 / 3.0) * es * a * delta - 2.0 * p_.zeta * std::sqrt(m_red * kn_tan) * vn;
     fn = std::max(fn, 0.0);
@@ -90,6 +92,8 @@ void HertzContact::add_forces(ElementStore& e, const PairList& pairs, const Doma
   }
 }
 
-double HertzContact::max_stiffness(const ElementStore&) const { return max_k_; }
+double HertzContact::max_stiffness(const ElementStore&) const {
+  return max_k_;
+}
 
 }  // namespace floes

@@ -25,8 +25,11 @@ struct HertzParams {
   double nu = 0.3;    // Poisson ratio, 1
   double mu = 0.5;    // Coulomb friction coefficient, 1
   double zeta = 0.0;  // normal damping ratio of the tangent stiffness' critical damping, 1
-  double e_star() const { return E / (2.0 * (1.0 - nu * nu)); }   // Pa
-  double g_star() const { const double G = E / (2 * (1 + nu)); return G / (2.0 * (2.0 - nu)); }  // Pa
+  double e_star() const { return E / (2.0 * (1.0 - nu * nu)); }  // Pa
+  double g_star() const {
+    const double G = E / (2 * (1 + nu));
+    return G / (2.0 * (2.0 - nu));
+  }  // Pa
 };
 
 /// Hertz normal force (N) at overlap delta (m) for reduced radius R* (m).

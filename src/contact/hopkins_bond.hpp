@@ -29,12 +29,12 @@ struct BondWorld {
 
 /// Bond frame and end tractions. sigma(chi) = sigma_k at chi = 0 (k=1) and chi = 1 (k=2).
 struct BondFrame {
-  double mx, my;      // m_e, unit vector along the bond
-  double bx, by;      // b_e, unit normal from j towards i
-  double s1x, s1y;    // s(0), m
-  double s2x, s2y;    // s(1), m
-  double sn1, sn2;    // sigma_n at chi = 0 and chi = 1 (N m-1, compression positive)
-  double ss1, ss2;    // sigma_s at chi = 0 and chi = 1 (N m-1)
+  double mx, my;    // m_e, unit vector along the bond
+  double bx, by;    // b_e, unit normal from j towards i
+  double s1x, s1y;  // s(0), m
+  double s2x, s2y;  // s(1), m
+  double sn1, sn2;  // sigma_n at chi = 0 and chi = 1 (N m-1, compression positive)
+  double ss1, ss2;  // sigma_s at chi = 0 and chi = 1 (N m-1)
 };
 
 /// Force and torques of one bond. Force on j is (-fx, -fy).
@@ -76,7 +76,8 @@ inline BondFrame bond_frame(const BondWorld& w, const BondStiffness& k) {
 
 /// Closed-form force and torques over the intact span [chi1, chi2] (PHYSICS §4):
 ///   F = L int sigma(chi) dchi,  sigma(chi) = sigma_n b_e + sigma_s m_e = g1 + chi (g2 - g1)
-///   T_i =  L int (a1 + chi (a2 - a1)) x sigma dchi,  T_j = -L int (c1 + chi (c2 - c1)) x sigma dchi
+///   T_i =  L int (a1 + chi (a2 - a1)) x sigma dchi,  T_j = -L int (c1 + chi (c2 - c1)) x sigma
+///   dchi
 /// with D1 = chi2 - chi1, D2 = (chi2^2 - chi1^2)/2, D3 = (chi2^3 - chi1^3)/3.
 inline BondForce bond_force(const BondWorld& w, const BondFrame& f, double L, double chi1,
                             double chi2) {
@@ -94,8 +95,7 @@ inline BondForce bond_force(const BondWorld& w, const BondFrame& f, double L, do
   const double dax = w.a2x - w.a1x, day = w.a2y - w.a1y;
   const double dcx = w.c2x - w.c1x, dcy = w.c2y - w.c1y;
   const double g1cross_i = cross(w.a1x, w.a1y, g1x, g1y);
-  out.ti = L * (g1cross_i * d1 +
-                (cross(w.a1x, w.a1y, dgx, dgy) + cross(dax, day, g1x, g1y)) * d2 +
+  out.ti = L * (g1cross_i * d1 + (cross(w.a1x, w.a1y, dgx, dgy) + cross(dax, day, g1x, g1y)) * d2 +
                 cross(dax, day, dgx, dgy) * d3);
   out.tj = -L * (cross(w.c1x, w.c1y, g1x, g1y) * d1 +
                  (cross(w.c1x, w.c1y, dgx, dgy) + cross(dcx, dcy, g1x, g1y)) * d2 +
@@ -109,7 +109,9 @@ inline double bond_energy(const BondFrame& f, const BondStiffness& k, double L, 
   const double d1 = chi2 - chi1;
   const double d2 = 0.5 * (chi2 * chi2 - chi1 * chi1);
   const double d3 = (chi2 * chi2 * chi2 - chi1 * chi1 * chi1) / 3.0;
-  auto sq_int = [&](double a, double b) { return a * a * d1 + 2 * a * (b - a) * d2 + (b - a) * (b - a) * d3; };
+  auto sq_int = [&](double a, double b) {
+    return a * a * d1 + 2 * a * (b - a) * d2 + (b - a) * (b - a) * d3;
+  };
   double u = 0;
   if (k.k_n > 0) u += sq_int(f.sn1, f.sn2) / k.k_n;
   if (k.k_s > 0) u += sq_int(f.ss1, f.ss2) / k.k_s;
@@ -128,10 +130,10 @@ enum class BondFailureMode : int { None = 0, Tension = 1, Compression = 2, Shear
 
 /// Outcome of the failure check of one bond.
 struct BondFailure {
-  double chi1, chi2;                            // new intact span
-  BondFailureMode mode = BondFailureMode::None; // criterion that moved an end (last one)
-  bool broken = false;                          // chi2 - chi1 < eps: the bond is gone
-  double chi_at = 0;                            // chi of the last end that moved (for location)
+  double chi1, chi2;                             // new intact span
+  BondFailureMode mode = BondFailureMode::None;  // criterion that moved an end (last one)
+  bool broken = false;                           // chi2 - chi1 < eps: the bond is gone
+  double chi_at = 0;                             // chi of the last end that moved (for location)
 };
 
 /// Failure check at both ends of the intact span (PHYSICS §4). Each criterion is a linear
@@ -143,8 +145,8 @@ struct BondFailure {
 /// since the tractions do not depend on the span, intersecting the span with every half-line
 /// is the fixed point of "move the failing end, repeat". Broken when the span is shorter
 /// than eps (or empty).
-inline BondFailure bond_failure(const BondFrame& f, const BondStrength& s, double chi1,
-                                double chi2, double eps) {
+inline BondFailure bond_failure(const BondFrame& f, const BondStrength& s, double chi1, double chi2,
+                                double eps) {
   BondFailure out{chi1, chi2};
   const double dn = f.sn2 - f.sn1, ds = f.ss2 - f.ss1;
   struct Lin {

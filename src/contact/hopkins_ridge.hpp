@@ -43,10 +43,10 @@ struct HopkinsContactHistory {
 
 /// Relative kinematics of the pair. n = (x_j - x_i)/d.
 struct ContactKinematics {
-  double nx, ny;       // unit normal from i to j
-  double delta;        // overlap, m
-  double vn;           // (v_j - v_i).n, m s-1 (negative when approaching)
-  double vt;           // tangential slip rate of j's contact point relative to i's, m s-1 (along k x n)
+  double nx, ny;  // unit normal from i to j
+  double delta;   // overlap, m
+  double vn;      // (v_j - v_i).n, m s-1 (negative when approaching)
+  double vt;      // tangential slip rate of j's contact point relative to i's, m s-1 (along k x n)
 };
 
 struct ContactForce {
@@ -105,6 +105,8 @@ inline double hopkins_ridge_area_loss(const HopkinsContactGeometry& g, double de
 }
 
 /// Share of the pair's area loss taken by element i: h_j / (h_i + h_j) (the thinner loses more).
-inline double ridge_share_i(double h_i, double h_j) { return h_j / (h_i + h_j); }
+inline double ridge_share_i(double h_i, double h_j) {
+  return h_j / (h_i + h_j);
+}
 
 }  // namespace floes

@@ -14,8 +14,8 @@ using namespace floes;
 
 namespace {
 
-constexpr double kR = 50.0;   // disc radius, m
-constexpr double kH = 1.2;    // thickness, m
+constexpr double kR = 50.0;  // disc radius, m
+constexpr double kH = 1.2;   // thickness, m
 
 struct BondedPair {
   ElementStore e;

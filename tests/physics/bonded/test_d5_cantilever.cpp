@@ -74,8 +74,8 @@ TEST(D5Cantilever, TipDeflectionMatchesEulerBernoulli) {
     for (double nu : {0.2, 0.3}) {  // nu = 1/3 has k_s = 0: a one-row beam is a mechanism
       double expected = 0;
       const double got = tip_deflection(n, nu, expected);
-      std::printf("N = %d, nu = %.3f: tip deflection %.6e m, P l^3/(3EI) = %.6e m, ratio %.4f\n",
-                  n, nu, got, expected, got / expected);
+      std::printf("N = %d, nu = %.3f: tip deflection %.6e m, P l^3/(3EI) = %.6e m, ratio %.4f\n", n,
+                  nu, got, expected, got / expected);
       EXPECT_NEAR(got, expected, 0.05 * expected) << "N " << n << " nu " << nu;
     }
   }

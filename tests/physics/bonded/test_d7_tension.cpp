@@ -38,8 +38,8 @@ TEST(D7Tension, PeakAndSoftening) {
   c.bonds().create_from_edges(e, lat.domain, lat.edges);
   const BondStiffness k = c.stiffness(0);
   const double L = c.bonds().width[0];
-  const double peak_est = hex_lattice_tension_peak(k.k_n, k.k_s, L, d, h, p.sigma_t0,
-                                                   std::tan(p.friction_angle), 0.0);
+  const double peak_est =
+      hex_lattice_tension_peak(k.k_n, k.k_s, L, d, h, p.sigma_t0, std::tan(p.friction_angle), 0.0);
   // grips: the first and last disc of every row follow the homogeneous uniaxial-stress field
   // of the applied strain, x = xc + (X - xc)(1 + eps), y = yc + (Y - yc)(1 - nu eps), theta = 0
   // (ideal grips: the zigzag row ends and the grip corners do not concentrate strain, so the
@@ -65,7 +65,7 @@ TEST(D7Tension, PeakAndSoftening) {
   for (double m : e.mass) mmin = std::min(mmin, m);
   const double dt = 0.1 * std::sqrt(mmin / c.max_stiffness(e));
   const double transit = gauge / std::sqrt(E_2d / (p.E > 0 ? e.mass[0] / e.ice_area[0] : 1));
-  const double t_peak = 30.0 * transit;  // quasi-static: 30 wave transits to the peak
+  const double t_peak = 30.0 * transit;   // quasi-static: 30 wave transits to the peak
   const double rate = eps_peak / t_peak;  // strain rate, s-1
   double eps = 0;
   scene::Stepper st{e, c, lat.domain, dt, 0.0, 0, {}, {}, {}, 0};
@@ -108,9 +108,11 @@ TEST(D7Tension, PeakAndSoftening) {
     last = stress;
     csv << strain << "," << stress << "," << c.bonds().count_intact() << "\n";
   }
-  std::printf("peak %.4e Pa at strain %.4e; lattice estimate %.4e Pa (ratio %.4f); final %.3e Pa; "
-              "broken %llu of %zu bonds\n", peak, peak_strain, peak_est, peak / peak_est, last,
-              static_cast<unsigned long long>(c.bonds().counts().full()), c.bonds().size());
+  std::printf(
+      "peak %.4e Pa at strain %.4e; lattice estimate %.4e Pa (ratio %.4f); final %.3e Pa; "
+      "broken %llu of %zu bonds\n",
+      peak, peak_strain, peak_est, peak / peak_est, last,
+      static_cast<unsigned long long>(c.bonds().counts().full()), c.bonds().size());
   EXPECT_NEAR(peak, peak_est, 0.10 * peak_est);
   EXPECT_LT(last, 0.2 * peak);  // softened: the plate has parted
   EXPECT_GT(c.bonds().counts().full(), 0u);

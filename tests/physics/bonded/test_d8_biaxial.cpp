@@ -38,7 +38,7 @@ double biaxial_peak(bool lock_rotation, const std::string& csv_name) {
   p.mu = mu;
   p.ridging = false;
   p.zeta_c = 0.3;
-  HopkinsContact c(p);  // no bonds: every pair is an unbonded frictional contact
+  HopkinsContact c(p);         // no bonds: every pair is an unbonded frictional contact
   const double k_w = p.E * h;  // wall penalty stiffness, N m-1 (as a disc-disc contact)
   const double hy = d * std::sqrt(3.0) / 2.0;
   double xL = -r, xR = (s.nx - 0.5) * d + r, yB = -r, yT = (s.ny - 1) * hy + r;
@@ -52,10 +52,22 @@ double biaxial_peak(bool lock_rotation, const std::string& csv_name) {
     fR = fT = fL = fB = 0;
     for (std::size_t k = 0; k < n; ++k) {
       double o;
-      if ((o = r - (s2.x[k] - xL)) > 0) { s2.fx[k] += k_w * o; fL += k_w * o; }
-      if ((o = r - (xR - s2.x[k])) > 0) { s2.fx[k] -= k_w * o; fR += k_w * o; }
-      if ((o = r - (s2.y[k] - yB)) > 0) { s2.fy[k] += k_w * o; fB += k_w * o; }
-      if ((o = r - (yT - s2.y[k])) > 0) { s2.fy[k] -= k_w * o; fT += k_w * o; }
+      if ((o = r - (s2.x[k] - xL)) > 0) {
+        s2.fx[k] += k_w * o;
+        fL += k_w * o;
+      }
+      if ((o = r - (xR - s2.x[k])) > 0) {
+        s2.fx[k] -= k_w * o;
+        fR += k_w * o;
+      }
+      if ((o = r - (s2.y[k] - yB)) > 0) {
+        s2.fy[k] += k_w * o;
+        fB += k_w * o;
+      }
+      if ((o = r - (yT - s2.y[k])) > 0) {
+        s2.fy[k] -= k_w * o;
+        fT += k_w * o;
+      }
     }
   };
   double mmin = 1e300;
@@ -72,11 +84,12 @@ double biaxial_peak(bool lock_rotation, const std::string& csv_name) {
     }
   };
   // the theory assumes sliding contacts: particle rotation is locked (no rolling mechanism)
-  if (lock_rotation) st.after_drift = [&](ElementStore& s2) {
-    for (std::size_t k = 0; k < n; ++k) s2.theta[k] = s2.omega[k] = 0;
-  };
+  if (lock_rotation)
+    st.after_drift = [&](ElementStore& s2) {
+      for (std::size_t k = 0; k < n; ++k) s2.theta[k] = s2.omega[k] = 0;
+    };
   st.init();
-  const double k_wall = k_w * s.ny / 2;  // stiffness the servo wall sees, N m-1
+  const double k_wall = k_w * s.ny / 2;                    // stiffness the servo wall sees, N m-1
   const double c_w = 2.0 * 0.5 * std::sqrt(M_w * k_wall);  // damping ratio 0.5
   auto servo = [&](double& x, double& v, double f_in, double target, double sign) {
     // wall of mass M_w pushed by the discs with f_in, by the load with target, damped
@@ -113,9 +126,10 @@ double biaxial_peak(bool lock_rotation, const std::string& csv_name) {
     csv << (H0 - (yT - yB)) / H0 << "," << ratio << "," << s3 << "\n";
   }
   const double theory = std::tan(M_PI / 3) * std::tan(M_PI / 3 + std::atan(mu));
-  std::printf("%s rotation: peak sigma1/sigma3 = %.4f, theory %.4f (ratio %.4f); width change "
-              "%.3e\n", lock_rotation ? "locked" : "free", peak, theory, peak / theory,
-              (xR - xL) / W0 - 1);
+  std::printf(
+      "%s rotation: peak sigma1/sigma3 = %.4f, theory %.4f (ratio %.4f); width change "
+      "%.3e\n",
+      lock_rotation ? "locked" : "free", peak, theory, peak / theory, (xR - xL) / W0 - 1);
   return peak;
 }
 }  // namespace

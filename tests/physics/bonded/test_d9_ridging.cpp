@@ -93,11 +93,12 @@ TEST(D9Ridging, VolumeConservedThicknessGainEqualsAreaLoss) {
     lhs += s.e.ice_area[k] * dh;
     rhs += -before.thickness(k) * dA;
     (k < s.n_a ? lost_a : lost_b) -= dA;
-    EXPECT_NEAR(s.e.radius[k], std::sqrt(s.e.eta[k] * s.e.ice_area[k] / M_PI), 1e-12 * s.e.radius[k]);
+    EXPECT_NEAR(s.e.radius[k], std::sqrt(s.e.eta[k] * s.e.ice_area[k] / M_PI),
+                1e-12 * s.e.radius[k]);
   }
   std::printf("area lost %.6e m2 (plate A %.4e, plate B %.4e), ridged %.6e m2\n", A0 - A, lost_a,
               lost_b, c.ridged_area());
-  EXPECT_EQ(V, V0);    // bit for bit: ridging never changes volumes
+  EXPECT_EQ(V, V0);  // bit for bit: ridging never changes volumes
   EXPECT_EQ(Vs, Vs0);
   EXPECT_GT(A0 - A, 1e-3 * A0);  // ridging happened
   EXPECT_NEAR(A0 - A, c.ridged_area(), 1e-12 * A0);
@@ -124,8 +125,10 @@ TEST(D9Ridging, CoastKeepsItsAreaIceLosesAll) {
   for (long k = 0; k < n; ++k) st.step();
   double lost_ice = 0;
   for (std::size_t k = 0; k < s.e.size(); ++k) {
-    if (k >= s.n_a) EXPECT_EQ(s.e.ice_area[k], before.ice_area[k]);
-    else lost_ice += before.ice_area[k] - s.e.ice_area[k];
+    if (k >= s.n_a)
+      EXPECT_EQ(s.e.ice_area[k], before.ice_area[k]);
+    else
+      lost_ice += before.ice_area[k] - s.e.ice_area[k];
   }
   EXPECT_GT(lost_ice, 0.0);
   EXPECT_NEAR(lost_ice, c.ridged_area(), 1e-12 * lost_ice);

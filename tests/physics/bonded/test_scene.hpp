@@ -38,8 +38,8 @@ struct Stepper {
   ContactModel& contact;
   Domain domain;
   double dt = 1.0;
-  double skin = 0.0;           // pair-list skin, m
-  int rebuild_every = 0;       // 0: build the pair list once
+  double skin = 0.0;                                // pair-list skin, m
+  int rebuild_every = 0;                            // 0: build the pair list once
   std::function<void(ElementStore&)> extra_forces;  // walls, loads (added after contacts)
   std::function<void(ElementStore&)> after_drift;   // kinematic constraints (grips)
   PairList pairs;

@@ -32,7 +32,7 @@ TEST(BondTable, EndPointsEqualInWorldAtCreation) {
   BondTable t;
   t.add(e, dom, {1, 0, 0.9});
   ASSERT_EQ(t.size(), 1u);
-  EXPECT_EQ(t.id_i[0], 0);  // lower id first
+  EXPECT_EQ(t.id_i[0], 0);                // lower id first
   EXPECT_DOUBLE_EQ(t.thickness[0], 1.0);  // min(h_i, h_j)
   auto world = [&](std::size_t el, double px, double py, double& wx, double& wy) {
     wx = e.x[el] + std::cos(e.theta[el]) * px - std::sin(e.theta[el]) * py;
@@ -96,7 +96,7 @@ TEST(BondTable, CreateByGapOnPeriodicLattice) {
   HexLattice lat = make_hex_lattice(e, s);
   BondTable t;
   EXPECT_EQ(t.create_by_gap(e, lat.domain, 1e-6), 3u * e.size());  // 6 neighbours each
-  EXPECT_DOUBLE_EQ(t.width[0], 2.0);                                 // 2 min(r_i, r_j)
+  EXPECT_DOUBLE_EQ(t.width[0], 2.0);                               // 2 min(r_i, r_j)
   // relative tolerance: pull the discs 1 % apart; 0.5 % of r fails, 3 % of r bonds them all
   ElementStore f = e;
   for (std::size_t k = 0; k < f.size(); ++k) f.radius[k] *= 0.99;

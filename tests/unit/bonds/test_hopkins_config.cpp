@@ -84,7 +84,8 @@ TEST(HopkinsConfig, PowerLawStrength) {
 
 TEST(HertzConfig, ReadsKeys) {
   const Schema s = schema();
-  const Config c = Config::from_yaml(s, "contact:\n  hertz:\n    E: 70 GPa\n    mu: 0.3\n", "lab.yaml");
+  const Config c =
+      Config::from_yaml(s, "contact:\n  hertz:\n    E: 70 GPa\n    mu: 0.3\n", "lab.yaml");
   const HertzParams p = HertzContact::params_from_config(c);
   EXPECT_DOUBLE_EQ(p.E, 7e10);
   EXPECT_DOUBLE_EQ(p.mu, 0.3);

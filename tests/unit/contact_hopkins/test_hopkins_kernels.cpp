@@ -94,10 +94,21 @@ TEST(BondKernel, TensionCompressionShearRotationClosedForm) {
     const BondForce F = bond_force(w, f, p.L, 0, 1);
     const double L = p.L;
     double fx = 0, fy = 0, ti = 0;
-    if (mode == 0) { fx = k.k_n * L * d; ti = 0; }
-    if (mode == 1) { fx = -k.k_n * L * d; }
-    if (mode == 2) { fy = k.k_s * L * d; ti = 0.5 * k.k_s * L * d; }
-    if (mode == 3) { fy = -0.5 * d * k.k_s * L; ti = d * L * (k.k_n * L * L / 12 - k.k_s / 4); }
+    if (mode == 0) {
+      fx = k.k_n * L * d;
+      ti = 0;
+    }
+    if (mode == 1) {
+      fx = -k.k_n * L * d;
+    }
+    if (mode == 2) {
+      fy = k.k_s * L * d;
+      ti = 0.5 * k.k_s * L * d;
+    }
+    if (mode == 3) {
+      fy = -0.5 * d * k.k_s * L;
+      ti = d * L * (k.k_n * L * L / 12 - k.k_s / 4);
+    }
     const double scale = k.k_n * L * d;  // second-order (geometric) terms are ~1e-7 of it
     EXPECT_NEAR(F.fx, fx, 1e-3 * std::abs(fx) + 1e-6 * scale) << "mode " << mode;
     EXPECT_NEAR(F.fy, fy, 1e-3 * std::abs(fy) + 1e-6 * scale) << "mode " << mode;
@@ -148,8 +159,8 @@ TEST(BondKernel, PartialBreakMovesEndToLinearCriterion) {
 
 TEST(BondKernel, MohrCoulombShearWithTensionCutoff) {
   Pair p;
-  p.e.y[1] += 1e-3;       // shear
-  p.e.theta[1] = 2e-4;    // plus a little bending
+  p.e.y[1] += 1e-3;     // shear
+  p.e.theta[1] = 2e-4;  // plus a little bending
   const BondStiffness k{2.0e6, 1.5e6};
   const BondFrame f = bond_frame(world_of(p.t, p.e, 0), k);
   const double tphi = std::tan(30.0 * M_PI / 180.0);
@@ -237,7 +248,7 @@ TEST(HopkinsContactKernel, CoulombCapAndTorques) {
   ContactKinematics k{1, 0, 1e-4, 0, 1.0};  // j's contact point slides along +y
   ContactForce F = hopkins_contact_force(p, g, k, 1.0, 1.0, 1.0, 1e-7, h);
   EXPECT_NEAR(F.fy, g.L_c * g.k_t * 1e-7, 1e-12);  // spring, below the cap
-  EXPECT_GT(F.ti, 0);                               // drags i's right side up: anticlockwise
+  EXPECT_GT(F.ti, 0);                              // drags i's right side up: anticlockwise
   F = hopkins_contact_force(p, g, k, 1.0, 1.0, 1.0, 1.0, h);  // large slip
   EXPECT_NEAR(F.fy, 0.3 * F.fn, 1e-12 * F.fn);
   EXPECT_NEAR(h.xi_y * g.L_c * g.k_t, 0.3 * F.fn, 1e-9 * F.fn);  // spring rescaled on slip
@@ -248,7 +259,8 @@ TEST(HertzKernel, NormalLaw) {
   const double r_star = 0.5 * 0.01;
   for (double d : {1e-7, 1e-6, 1e-5}) {
     const double e_star = p.E / (2 * (1 - p.nu * p.nu));
-    EXPECT_NEAR(hertz_normal_force(p, r_star, d), 4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(d, 1.5),
+    EXPECT_NEAR(hertz_normal_force(p, r_star, d),
+                4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(d, 1.5),
                 1e-12 * hertz_normal_force(p, r_star, d));
   }
 }
