@@ -91,6 +91,22 @@ Model::Model(const Config& cfg) : grid_(Grid::from_config(cfg)) {
   for (const auto& f : import_field_info()) imports_.emplace_back(grid_.size(), f.default_value);
   imports_set_.assign(import_field_info().size(), 0);
   for (const auto& f : export_field_info()) exports_.emplace_back(grid_.size(), f.default_value);
+  east_x_.assign(grid_.size(), 1.0);
+  east_y_.assign(grid_.size(), 0.0);
+  if (grid_.projection().kind != Projection::Plane) {
+    // East from a centred difference of the projection along the parallel.
+    const double dl = 1e-4;  // degrees
+    for (std::size_t c = 0; c < grid_.size(); ++c) {
+      double x1, y1, x2, y2;
+      geographic_to_plane(grid_.projection(), grid_.lat()[c], grid_.lon()[c] - dl, x1, y1);
+      geographic_to_plane(grid_.projection(), grid_.lat()[c], grid_.lon()[c] + dl, x2, y2);
+      const double len = std::hypot(x2 - x1, y2 - y1);
+      if (len > 0) {
+        east_x_[c] = (x2 - x1) / len;
+        east_y_[c] = (y2 - y1) / len;
+      }
+    }
+  }
   walls_ = make_walls(cfg, domain_, wall_params_);
   thermo_ = std::make_unique<ThermoStage>(cfg, grid_, coupled_);
   wind_ = make_wind_field(cfg, domain_);
@@ -193,10 +209,25 @@ void Model::sample_forcing() {
   std::vector<double> dhdx, dhdy;
   if (coupled_) {
     sampler_.build(grid_, elements_, domain_.periodic_x, domain_.periodic_y);
-    uw_ = sampler_.sample(import_field("So_u"));
-    vw_ = sampler_.sample(import_field("So_v"));
-    fext_x_ = sampler_.sample(import_field("Sa_u"));
-    fext_y_ = sampler_.sample(import_field("Sa_v"));
+    // East/north components on the grid -> grid x/y, then sampled at the elements.
+    auto to_grid_xy = [this](const char* east, const char* north, std::vector<double>& gx,
+                             std::vector<double>& gy) {
+      const auto& ue = import_field(east);
+      const auto& un = import_field(north);
+      gx.resize(ue.size());
+      gy.resize(ue.size());
+      for (std::size_t c = 0; c < ue.size(); ++c) {
+        gx[c] = ue[c] * east_x_[c] - un[c] * east_y_[c];
+        gy[c] = ue[c] * east_y_[c] + un[c] * east_x_[c];
+      }
+    };
+    std::vector<double> gx, gy;
+    to_grid_xy("So_u", "So_v", gx, gy);
+    uw_ = sampler_.sample(gx);
+    vw_ = sampler_.sample(gy);
+    to_grid_xy("Sa_u", "Sa_v", gx, gy);
+    fext_x_ = sampler_.sample(gx);
+    fext_y_ = sampler_.sample(gy);
     if (slope_imported()) {
       dhdx = sampler_.sample(import_field("So_dhdx"));
       dhdy = sampler_.sample(import_field("So_dhdy"));
@@ -328,6 +359,17 @@ void Model::remap_and_export() {
     // Fioi_tau*: the stress of the ice on the ocean, the opposite of the ocean's on the ice.
     over_ice(tau_ocean_x_, -1.0, ex[idx("Fioi_taux")]);
     over_ice(tau_ocean_y_, -1.0, ex[idx("Fioi_tauy")]);
+  }
+  // Exported vectors are eastward/northward (CICE's convention): rotate from grid x/y.
+  for (const auto& [xn, yn] : {std::pair{"Faii_taux", "Faii_tauy"}, std::pair{"Fioi_taux", "Fioi_tauy"}}) {
+    auto& tx = ex[idx(xn)];
+    auto& ty = ex[idx(yn)];
+    for (std::size_t c = 0; c < nc; ++c) {
+      const double e = tx[c] * east_x_[c] + ty[c] * east_y_[c];
+      const double nn = -tx[c] * east_y_[c] + ty[c] * east_x_[c];
+      tx[c] = e;
+      ty[c] = nn;
+    }
   }
 }
 

@@ -135,6 +135,9 @@ class Model {
   bool coupled_ = false;
   std::vector<std::vector<double>> imports_, exports_;
   std::vector<char> imports_set_;
+  // Unit vector of the local east direction in grid (x, y) coordinates per cell; north is
+  // k × east (the projections are conformal). Imported and exported vectors are east/north.
+  std::vector<double> east_x_, east_y_;
   GridSampler sampler_;
   RemapWeights weights_;
   GridIceState grid_ice_;
