@@ -55,7 +55,10 @@ printf 'run: [1, 2\n' > "$work/bad.yaml"
 expect_error malformed "bad.yaml:2: malformed YAML" validate "$work/bad.yaml"
 
 expect_error missing_file "cannot open the configuration file" validate "$work/nope.yaml"
-expect_error bad_set "did you mean 'run.duration'" validate "$work/type.yaml" --set run.duratin=1
+printf 'run:\n  duration: 1 day\n' > "$work/ok.yaml"
+expect_error bad_set "--set run.duratin: unknown key 'run.duratin'; did you mean 'run.duration'" \
+  validate "$work/ok.yaml" --set run.duratin=1
+expect_ok good_set "valid" validate "$work/ok.yaml" --set "run.duration=2 day"
 
 printf 'run:\n  duration: 90 minute\n  coupling_interval: 1 hour\n' > "$work/whole.yaml"
 expect_error not_whole "key 'run.duration': must be a whole number of run.coupling_interval" \
