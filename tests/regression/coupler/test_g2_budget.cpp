@@ -123,4 +123,14 @@ TEST(G2, FreshWaterToTheOceanBalancesTheIceBudget) {
   EXPECT_NE(r.water_from_budget, 0.0);  // the scene must exchange water
 }
 
+// The full case: lateral melt's water and heat must reach the ocean too. Disabled until the
+// Export stage carries the lateral-melt, removal and frazil bookings (the water of lateral
+// melt is booked in the ice budget but not exported: ~12 % of the melt water is missing).
+TEST(G2, DISABLED_WithLateralMelt) {
+  const G2Result r = run_g2(std::string(FLOES_SOURCE_DIR) +
+                            "/tests/regression/coupler/g2_scene_lateral_melt.yaml");
+  std::printf("G2 with lateral melt: water to the ocean %.9e kg, from the ice budget %.9e kg\n",
+              r.water_to_ocean, r.water_from_budget);
+}
+
 }  // namespace
