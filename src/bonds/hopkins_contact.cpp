@@ -144,6 +144,8 @@ void HopkinsContact::on_rebuild(const ElementStore& e, const PairList& pairs) {
   keys_.resize(np);
   hist_.assign(np, HopkinsContactHistory{});
   pair_bond_.assign(np, -1);
+  bond_pair_.assign(bonds_.size(), -1);
+  free_pairs_.clear();
   for (std::size_t k = 0; k < np; ++k) {
     keys_[k] = IdPair(e.id[pairs.i[k]], e.id[pairs.j[k]]);
     if (!old.empty()) {
@@ -152,6 +154,10 @@ void HopkinsContact::on_rebuild(const ElementStore& e, const PairList& pairs) {
     }
     if (bonds_.size())
       pair_bond_[k] = static_cast<std::int32_t>(bonds_.find(keys_[k].lo, keys_[k].hi));
+    if (pair_bond_[k] >= 0 && bonds_.intact[pair_bond_[k]])
+      bond_pair_[pair_bond_[k]] = static_cast<std::int32_t>(k);
+    else
+      free_pairs_.push_back(static_cast<std::uint32_t>(k));
   }
 }
 
@@ -346,6 +352,9 @@ bool HopkinsContact::bond_scalar(const ElementStore& e, const Domain& domain, st
       if (r.broken) {
         bonds_.intact[b] = 0;
         bonds_.chi1[b] = bonds_.chi2[b] = c;
+        // the pair is an unbonded contact from now on
+        if (b < bond_pair_.size() && bond_pair_[b] >= 0)
+          free_pairs_.push_back(static_cast<std::uint32_t>(bond_pair_[b]));
         return false;
       }
       chi1 = bonds_.chi1[b] = r.chi1;
@@ -407,11 +416,8 @@ void HopkinsContact::add_forces(ElementStore& e, const PairList& pairs, const Do
     tq[j] += btj_[b];
   }
   // ---- unbonded contacts over the pair list; bonded pairs are skipped
-  const std::size_t np = pairs.size();
   const bool shifts = pairs.has_shifts();
-  for (std::size_t k = 0; k < np; ++k) {
-    const std::int32_t pb = pair_bond_[k];
-    if (pb >= 0 && bonds_.intact[pb]) continue;
+  for (const std::uint32_t k : free_pairs_) {
     const std::uint32_t i = pairs.i[k], j = pairs.j[k];
     double dx = e.x[j] - e.x[i], dy = e.y[j] - e.y[i];
     if (shifts) {
@@ -458,9 +464,7 @@ void HopkinsContact::after_substep(ElementStore& e, const PairList& pairs, const
   const std::size_t np = pairs.size();
   const bool shifts = pairs.has_shifts();
   bool any = false;
-  for (std::size_t k = 0; k < np; ++k) {
-    const std::int32_t pb = pair_bond_[k];
-    if (pb >= 0 && bonds_.intact[pb]) continue;
+  for (const std::uint32_t k : free_pairs_) {
     const std::uint32_t i = pairs.i[k], j = pairs.j[k];
     double dx = e.x[j] - e.x[i], dy = e.y[j] - e.y[i];
     if (shifts) {

@@ -117,7 +117,9 @@ class HopkinsContact final : public ContactModel {
   // per-pair state aligned with the PairList given to on_rebuild
   std::vector<IdPair> keys_;
   std::vector<HopkinsContactHistory> hist_;
-  std::vector<std::int32_t> pair_bond_;  // bond index of the pair, -1 when not bonded
+  std::vector<std::int32_t> pair_bond_;    // bond index of the pair, -1 when not bonded
+  std::vector<std::int32_t> bond_pair_;    // pair index of the bond, -1 when not listed
+  std::vector<std::uint32_t> free_pairs_;  // pairs without an intact bond (contact loops)
   // scratch
   std::vector<double> cos_, sin_, dA_, dr_;
   std::vector<double> bfx_, bfy_, bti_, btj_;  // per-bond force on i and torques

@@ -150,3 +150,36 @@ TEST(BondTable, EventsAndCountsAndCompact) {
   EXPECT_EQ(c.bonds().find(0, 1), 0);
   EXPECT_EQ(c.bonds().find(1, 2), -1);
 }
+
+TEST(HopkinsContactModel, BrokenBondBecomesUnbondedContact) {
+  ElementStore e;
+  e.add(disc(0, 0, 0.5, 1.0));
+  e.add(disc(1, 0, 0.5, 1.0));
+  Domain dom{-10, 10, -10, 10};
+  HopkinsParams p;
+  p.E = 1e9;
+  p.sigma_c0 = 1e5;
+  p.zeta_b = 0;
+  p.zeta_c = 0;
+  p.ridging = false;
+  HopkinsContact c(p);
+  c.create_bonds_by_gap(e, dom);
+  PairList pairs;
+  pairs.i = {0};
+  pairs.j = {1};
+  pairs.shifted_begin = 1;
+  c.on_rebuild(e, pairs);
+  e.x[1] = 1.0 - 1e-5;  // small compression: the bond carries it, the contact does not
+  e.clear_forces();
+  c.add_forces(e, pairs, dom, 1.0);
+  const BondStiffness k = c.stiffness(0);
+  EXPECT_NEAR(e.fx[0], -k.k_n * 1.0 * 1e-5, 1e-9 * k.k_n);
+  e.x[1] = 1.0 - 1e-2;  // crushed: the bond fails in compression
+  e.clear_forces();
+  c.add_forces(e, pairs, dom, 1.0);
+  EXPECT_EQ(c.bonds().counts().full_compression, 1u);
+  e.clear_forces();
+  c.add_forces(e, pairs, dom, 1.0);  // now the unbonded contact pushes them apart
+  const HopkinsContactGeometry g = hopkins_contact_geometry(p.contact_params(), 0.5, 0.5, 1, 1);
+  EXPECT_NEAR(e.fx[0], -g.L_c * g.k_e * 1e-2, 1e-9 * g.L_c * g.k_e);
+}
