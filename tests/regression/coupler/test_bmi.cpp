@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "floes/bmi.hpp"
+#include "grid/grid.hpp"
 #include "model/coupling_fields.hpp"
 #include "model/model.hpp"
 
@@ -223,6 +224,36 @@ TEST_F(BmiTest, UnknownNamesGiveClearErrors) {
   expect_error<floes::ArgumentError>([&] { bmi.set_value("Fioi_tau", v); },
                                      {"set_value", "'Fioi_tau'"});
   expect_error<floes::ArgumentError>([&] { bmi.get_var_grid(""); }, {"get_var_grid"});
+}
+
+TEST(BmiGrid, RectilinearGridFromFile) {
+  // Cells 10, 20, 30 km wide along x and 5, 15 km along y: a "rectilinear" BMI grid.
+  const std::string path = "coupler_bmi_rectilinear_grid.nc";
+  floes::Grid::rectilinear({0.0, 10e3, 30e3, 60e3}, {0.0, 5e3, 20e3}).write_netcdf(path);
+  floes::Bmi bmi;
+  bmi.initialize_from_yaml(
+      "grid: {file: " + path + "}\npacking: {kind: none}\nforcing: {source: coupled}\n",
+      "<rectilinear>");
+  EXPECT_EQ(bmi.get_grid_type(0), "rectilinear");
+  int shape[2];
+  bmi.get_grid_shape(0, shape);
+  EXPECT_EQ(shape[0], 2);
+  EXPECT_EQ(shape[1], 3);
+  double x[3], y[2], area[6];
+  bmi.get_grid_x(0, x);
+  bmi.get_grid_y(0, y);
+  EXPECT_EQ(x[0], 5e3);
+  EXPECT_EQ(x[1], 20e3);
+  EXPECT_EQ(x[2], 45e3);
+  EXPECT_EQ(y[0], 2.5e3);
+  EXPECT_EQ(y[1], 12.5e3);
+  bmi.get_grid_cell_area(0, area);
+  EXPECT_EQ(area[5], 30e3 * 15e3);  // cell (i = 2, j = 1)
+  double spacing[2];
+  expect_error<floes::ArgumentError>([&] { bmi.get_grid_spacing(0, spacing); },
+                                     {"get_grid_spacing", "'rectilinear'", "get_grid_x"});
+  expect_error<floes::ArgumentError>([&] { bmi.get_grid_origin(0, spacing); }, {"rectilinear"});
+  EXPECT_EQ(bmi.get_var_nbytes("So_t"), 8 * 6);
 }
 
 TEST(BmiState, CallsOutsideInitializeFinalize) {
