@@ -5,6 +5,8 @@
 #include <limits>
 #include <sstream>
 
+#include "bonds/hopkins_contact.hpp"
+#include "contact/hertz.hpp"
 #include "contact/hooke.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
@@ -53,8 +55,14 @@ void Model::declare_config(Schema& s) {
                "sea-surface tilt force: none, or the geostrophic estimate m f k x u_w");
   s.add_double("ice.h_min_mass", 0.05, "m", 0.0, {}, "thickness floor used for the mass only");
 
-  s.add_choice("contact.model", "hooke", {"none", "hooke"},
-               "contact model between elements (none costs nothing)");
+  s.add_choice("contact.model", "hooke", {"none", "hooke", "hertz", "hopkins"},
+               "contact model between elements: none (costs nothing), hooke and hertz (lab "
+               "models), hopkins (bonded sea ice: bonds, failure, ridging, friction)");
+  HopkinsContact::declare_config(s);
+  s.add_choice("contact.hopkins.initial_bonds", "tessellation", {"none", "tessellation", "gap"},
+               "bonds at the start: none, between neighbours of the initial power diagram "
+               "(width = shared edge), or between discs closer than contact.hopkins.bond_gap");
+  HertzContact::declare_config(s);
   s.add_double("contact.hooke.kn", 1e7, "N m-1", 0.0, {}, "normal stiffness kn");
   s.add_double("contact.hooke.kt", -1.0, "N m-1", {}, {},
                "tangential stiffness kt; negative: 2/7 kn (LAMMPS default)");
@@ -152,7 +160,24 @@ Model::Model(const Config& cfg) : grid_(Grid::from_config(cfg)) {
     if (hp.gamma_t < 0) hp.gamma_t = 0.5 * hp.gamma_n;
     hp.validate();
     contact_ = std::make_unique<HookeContact>(hp);
+  } else if (contact == "hertz") {
+    contact_ = std::make_unique<HertzContact>(HertzContact::params_from_config(cfg));
+  } else if (contact == "hopkins") {
+    auto hopkins = std::make_unique<HopkinsContact>(HopkinsContact::params_from_config(cfg));
+    const std::string& bonds = cfg.get_string("contact.hopkins.initial_bonds");
+    if (bonds == "tessellation") {
+      std::vector<BondSpec> specs;
+      specs.reserve(scene_edges_.size());
+      for (const BondEdge& e : scene_edges_) specs.push_back({e.i, e.j, e.length, -1.0});
+      hopkins->bonds().create_from_edges(elements_, domain_, specs);
+    } else if (bonds == "gap") {
+      hopkins->create_bonds_by_gap(elements_, domain_);
+    }
+    hopkins_ = hopkins.get();
+    contact_ = std::move(hopkins);
   }
+  scene_edges_.clear();
+  scene_edges_.shrink_to_fit();
   if (contact_ && dynamics_on_) {
     double rmax = 0;
     for (double r : elements_.radius) rmax = std::max(rmax, r);
@@ -171,7 +196,7 @@ Model::Model(const Config& cfg) : grid_(Grid::from_config(cfg)) {
 }
 
 void Model::initialize_elements(const Config& cfg) {
-  build_scene_elements(cfg, grid_, domain_, elements_);
+  scene_edges_ = build_scene_elements(cfg, grid_, domain_, elements_).initial.edges;
 }
 
 double Model::stable_substep() const {
@@ -476,6 +501,7 @@ void Model::advance(double dt_couple) {
   }
   stages_.push_back(Stage::Dynamics);
   if (dynamics_on_ && !elements_.empty()) {
+    if (hopkins_) hopkins_->set_time(time_);  // time stamps of bond failures
     run_dynamics(dt_couple);
     check_state(time_ + dt_couple);
   }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "contact/contact_model.hpp"
+#include "elements/packing.hpp"
 #include "contact/walls.hpp"
 #include "core/config.hpp"
 #include "core/state_bundle.hpp"
@@ -81,6 +82,8 @@ class Model {
   bool coupled_forcing() const { return coupled_; }
   /// The thermodynamics stage: budgets of the last step, slab-ocean state.
   const ThermoStage& thermo() const { return *thermo_; }
+  /// The hopkins contact (bonds, failure events, ridged area), or nullptr for other models.
+  const class HopkinsContact* hopkins() const { return hopkins_; }
   /// The lab-scene walls with their current positions and last reactions.
   const std::vector<Wall>& walls() const { return walls_; }
 
@@ -111,6 +114,8 @@ class Model {
   ElementStore elements_;
   std::unique_ptr<NeighborList> neighbors_;  // null when there is no contact model
   std::unique_ptr<ContactModel> contact_;    // null for contact.model = none
+  class HopkinsContact* hopkins_ = nullptr;  // contact_ when it is the hopkins model
+  std::vector<BondEdge> scene_edges_;        // shared power-diagram edges, until bonded
   std::unique_ptr<VelocityField> wind_, current_;
   std::unique_ptr<ThermoStage> thermo_;
   std::vector<Wall> walls_;                  // lab-scene walls (empty: none)
