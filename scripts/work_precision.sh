@@ -4,10 +4,13 @@
 # PNG per case in docs/results/ (wp_free_drift, wp_two_discs, wp_stefan), and the machine
 # line in docs/results/wp_machine.txt for docs/results/wp_README.md.
 #
-# Usage: scripts/work_precision.sh [BUILD_DIR] [REPEAT]   (default build-wp, 3)
-# Needs the wp_bench target: make -C BUILD_DIR wp_bench. Takes about a minute.
+# Usage: scripts/work_precision.sh [--with-d10] [BUILD_DIR] [REPEAT]   (default build-wp, 3)
+# Needs the wp_bench target: make -C BUILD_DIR wp_bench. Takes about a minute; --with-d10
+# adds the D10 box-test sweeps (wp_box_cyclone.csv/png, single runs, ~2 CPU-minutes).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
+d10=0
+if [[ "${1:-}" == "--with-d10" ]]; then d10=1; shift; fi
 build="${1:-$root/build-wp}"
 repeat="${2:-3}"
 bench="$build/tests/bench/work_precision/wp_bench"
@@ -18,6 +21,10 @@ for c in free_drift two_discs stefan; do
   echo "== $c" >&2
   "$bench" "$c" --repeat "$repeat" > "$out/wp_$c.csv"
 done
+if [[ $d10 -eq 1 ]]; then
+  echo "== box_cyclone" >&2
+  "$bench" box_cyclone > "$out/wp_box_cyclone.csv"
+fi
 {
   echo "date: $(date -u +%Y-%m-%dT%H:%MZ)"
   echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) vCPU"

@@ -93,7 +93,31 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(d, "wp_stefan.png"), dpi=120)
     plt.close(fig)
-    print("wrote wp_free_drift.png, wp_two_discs.png, wp_stefan.png in", d)
+    # D10 box test (optional: scripts/work_precision.sh --with-d10)
+    bp = os.path.join(d, "wp_box_cyclone.csv")
+    if os.path.exists(bp):
+        rows = read(bp)
+        fig, axs = plt.subplots(1, 2, figsize=(11, 4.5))
+        for ax, case, key, title in (
+            (axs[0], "box_cyclone_radius", "radius_m", "element radius (cfl 0.15), ref. r = 2.83 km"),
+            (axs[1], "box_cyclone_cfl", "cfl", "dynamics.cfl (r = 8 km), ref. cfl 0.02"),
+        ):
+            rr = [r for r in rows if r["case"] == case][:-1]  # drop the reference itself
+            t = col(rr, "wall_s")
+            for name, lab, mk in (("siconc_rel_l2", "siconc", "o-"), ("sivol_rel_l2", "sivol", "s-"),
+                                  ("sispeed_rel_l2", "ice speed", "^--")):
+                ax.loglog(t, col(rr, name), mk, label=lab)
+            fmt = (lambda r: "r %.1f km" % (float(r[key]) / 1e3)) if key == "radius_m" else (lambda r: "cfl %g" % float(r[key]))
+            annotate(ax, t, col(rr, "siconc_rel_l2"), [fmt(r) for r in rr])
+            ax.set_xlabel("wall time, s (2 days; single runs)")
+            ax.set_ylabel("relative L2 error on the 8 km grid at day 2")
+            ax.set_title("D10 box test: " + title, fontsize=9)
+            ax.legend(fontsize=8)
+            ax.text(0.01, 0.01, machine, transform=ax.transAxes, fontsize=6, color="grey")
+        fig.tight_layout()
+        fig.savefig(os.path.join(d, "wp_box_cyclone.png"), dpi=120)
+        plt.close(fig)
+    print("wrote the wp_*.png plots in", d)
 
 
 if __name__ == "__main__":

@@ -16,6 +16,11 @@
 //                                       h(100 d) vs the Stefan law. Plus the stefan scene
 //                                       through the Model (energy-balance surface), error vs
 //                                       its finest-step run.
+//   wp_bench box_cyclone                D10 (configs/box_cyclone.yaml) through the Model, 2
+//                                       days: element radius 8 -> 2.83 km at cfl 0.15, and
+//                                       cfl 0.5 -> 0.02 at r = 8 km; errors: relative L2 of
+//                                       siconc, sivol and the ice speed on the 8 km grid vs the
+//                                       finest run of each sweep. Single runs (minutes).
 //
 // CSV goes to stdout; progress to stderr.
 #include <algorithm>
@@ -356,11 +361,114 @@ void stefan(int repeat) {
   }
 }
 
+// ---- D10 box test with a moving cyclone ---------------------------------------------
+
+// The lattice of scripts/wp_box_cyclone_elements.py: equal discs of radius r on a hexagonal
+// lattice centred in the L x L box, h = 0.3 + 0.005 (sin(0.06 x) + sin(0.03 y)), x, y in km.
+std::string box_cyclone_file(double r) {
+  const double L = 512e3, dy = std::sqrt(3.0) * r;
+  const int nrows = static_cast<int>(std::floor((L - 2 * r) / dy)) + 1;
+  const int ncol = static_cast<int>(std::floor((L - 2 * r) / (2 * r))) + 1;
+  const double y0 = 0.5 * (L - (nrows - 1) * dy), x0 = 0.5 * (L - (ncol - 1) * 2 * r);
+  std::string rows = "x y r thickness\n";
+  char line[160];
+  for (int k = 0; k < nrows; ++k) {
+    const double y = y0 + k * dy;
+    for (int c = 0; c < ncol; ++c) {
+      const double x = x0 + c * 2 * r + (k % 2 ? r : 0.0);
+      if (x > L - r + 1e-9) continue;
+      const double h = 0.3 + 0.005 * (std::sin(0.06 * x / 1e3) + std::sin(0.03 * y / 1e3));
+      std::snprintf(line, sizeof line, "%.3f %.3f %.17g %.9f\n", x, y, r, h);
+      rows += line;
+    }
+  }
+  return write_file("box_cyclone_r" + std::to_string(static_cast<int>(r)) + ".txt", rows);
+}
+
+struct BoxFields {
+  std::vector<double> conc, vol, speed;  // on the 8 km grid: 1, m (volume / cell area), m s-1
+};
+
+BoxFields box_cyclone_run(double r, double cfl, double& wall, long& substeps, std::size_t& n,
+                          double& esteps) {
+  char yaml[2048];
+  std::snprintf(yaml, sizeof yaml,
+                "grid: {nx: 64, ny: 64, dx: 8 km, dy: 8 km}\n"
+                "packing: {kind: file, file: %s}\n"
+                "walls: {left: {enabled: true}, right: {enabled: true}, bottom: {enabled: true}, "
+                "top: {enabled: true}, kn: 1e7, damping_ratio: 0.5, mu: 0.5}\n"
+                "thermo: {model: none}\n"
+                "forcing: {wind: {kind: cyclone, center: [256 km, 256 km], center_velocity: "
+                "[51.2 km/day, 51.2 km/day], speed_scale: 30, s0: 1e-5, decay_radius: 100 km, "
+                "convergence_angle: 72}, ocean: {kind: gyre, gyre_speed: 0.01}}\n"
+                "dynamics: {coriolis: f_plane, latitude: 90, tilt: none, cfl: %.17g}\n"
+                "contact: {model: hooke, hooke: {kn: 1e7, damping_ratio: 0.5, mu: 0.5}}\n",
+                box_cyclone_file(r).c_str(), cfl);
+  Model m(make_config(yaml));
+  wall = seconds_of([&] {
+    for (int k = 0; k < 48; ++k) m.advance(3600.0);
+  });
+  substeps = m.stats().substeps;
+  esteps = m.stats().element_substeps;
+  n = m.elements().size();
+  const GridIceState& g = m.grid_ice();
+  BoxFields f;
+  const std::size_t nc = g.concentration.size();
+  for (std::size_t c = 0; c < nc; ++c) {
+    f.conc.push_back(g.concentration[c]);
+    f.vol.push_back(g.ice_volume[c] / (8e3 * 8e3));
+    const double u = std::isfinite(g.u[c]) ? g.u[c] : 0.0, v = std::isfinite(g.v[c]) ? g.v[c] : 0.0;
+    f.speed.push_back(std::hypot(u, v));
+  }
+  return f;
+}
+
+double rel_l2(const std::vector<double>& a, const std::vector<double>& ref) {
+  double num = 0, den = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    num += (a[i] - ref[i]) * (a[i] - ref[i]);
+    den += ref[i] * ref[i];
+  }
+  return std::sqrt(num / den);
+}
+
+void box_cyclone(int /*repeat*/) {
+  // Element-size sweep at cfl 0.15 (reference: the finest, r = 2.83 km), then a cfl sweep
+  // at r = 8 km (reference: cfl 0.02). Single runs (each is seconds to minutes).
+  std::printf(
+      "case,radius_m,cfl,elements,substeps,siconc_rel_l2,sivol_rel_l2,sispeed_rel_l2,"
+      "wall_s,element_steps_per_s\n");
+  struct Row {
+    double r, cfl, wall, esteps;
+    long sub;
+    std::size_t n;
+    BoxFields f;
+  };
+  auto sweep = [&](const char* name, const std::vector<std::pair<double, double>>& cases) {
+    std::vector<Row> rows;
+    for (const auto& [r, cfl] : cases) {
+      Row row{r, cfl, 0, 0, 0, 0, {}};
+      row.f = box_cyclone_run(r, cfl, row.wall, row.sub, row.n, row.esteps);
+      std::fprintf(stderr, "%s r %g cfl %g: %zu elements, %.1f s\n", name, r, cfl, row.n, row.wall);
+      rows.push_back(std::move(row));
+    }
+    const BoxFields& ref = rows.back().f;  // the last case is the reference
+    for (const Row& row : rows) {
+      std::printf("%s,%g,%g,%zu,%ld,%.6e,%.6e,%.6e,%.6e,%.6e\n", name, row.r, row.cfl, row.n,
+                  row.sub, rel_l2(row.f.conc, ref.conc), rel_l2(row.f.vol, ref.vol),
+                  rel_l2(row.f.speed, ref.speed), row.wall, row.esteps / row.wall);
+    }
+    std::fflush(stdout);
+  };
+  sweep("box_cyclone_radius", {{8000, 0.15}, {5657, 0.15}, {4000, 0.15}, {2828, 0.15}});
+  sweep("box_cyclone_cfl", {{8000, 0.5}, {8000, 0.3}, {8000, 0.15}, {8000, 0.05}, {8000, 0.02}});
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: wp_bench free_drift|two_discs|stefan [--repeat N]\n");
+    std::fprintf(stderr, "usage: wp_bench free_drift|two_discs|stefan|box_cyclone [--repeat N]\n");
     return 2;
   }
   const std::string which = argv[1];
@@ -375,8 +483,11 @@ int main(int argc, char** argv) {
       two_discs(repeat);
     else if (which == "stefan")
       stefan(repeat);
+    else if (which == "box_cyclone")
+      box_cyclone(repeat);
     else {
-      std::fprintf(stderr, "wp_bench: unknown case '%s' (free_drift, two_discs, stefan)\n",
+      std::fprintf(stderr,
+                   "wp_bench: unknown case '%s' (free_drift, two_discs, stefan, box_cyclone)\n",
                    which.c_str());
       return 2;
     }
