@@ -7,3 +7,10 @@ foreach(t d3_hertz d4_bonded_pair d5_cantilever d6_lattice d7_tension d8_biaxial
     target_include_directories(test_${t} PRIVATE ${_inc})
   endif()
 endforeach()
+
+# bonds across neighbor rebuilds with element reordering (needs the neighbor module)
+if(TARGET floes_neighbors)
+  add_floes_test(test_bonds_reorder SOURCES test_bonds_reorder.cpp DEPS floes_bonds floes_neighbors
+                 LABELS physics TIMEOUT 120)
+  target_include_directories(test_bonds_reorder PRIVATE ${_inc})
+endif()

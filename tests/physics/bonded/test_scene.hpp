@@ -13,7 +13,7 @@
 namespace floes::scene {
 
 /// Every pair with centre distance below r_i + r_j + skin (nearest image where periodic).
-inline PairList brute_force_pairs(const ElementStore& e, const Domain& d, double skin) {
+inline PairList all_pairs_within(const ElementStore& e, const Domain& d, double skin) {
   PairList p;
   const bool per = d.periodic_x || d.periodic_y;
   for (std::size_t i = 0; i < e.size(); ++i)
@@ -46,7 +46,7 @@ struct Stepper {
   long steps = 0;
 
   void rebuild() {
-    pairs = brute_force_pairs(e, domain, skin);
+    pairs = all_pairs_within(e, domain, skin);
     contact.on_rebuild(e, pairs);
   }
   void forces() {
