@@ -344,13 +344,17 @@ void Model::remap_and_export() {
   weights_.build(grid_, elements_, rp);
   grid_ice_ = remap_ice_state(grid_, elements_, weights_);
   const std::size_t nc = grid_.size(), n = elements_.size();
-  // Over-ice means of element quantities: Σ_e w_ec A_e q_e / a_c.
   std::vector<double> aq(n);
-  auto over_ice = [&](const std::vector<double>& q, double sign, std::vector<double>& out) {
+  // Over-ice means Σ_e w_ec A_e q_e / a (a = a_c for state, or the clipped ice area
+  // Si_ifrac × cell area for fluxes and stresses, so that Si_ifrac A_c F_c = Σ w A q).
+  auto over_ice = [&](const std::vector<double>& q, double sign, std::vector<double>& out,
+                      bool clipped = false) {
     for (std::size_t i = 0; i < n; ++i) aq[i] = elements_.ice_area[i] * q[i];
     const std::vector<double> g = weights_.to_grid(aq);
     for (std::size_t c = 0; c < nc; ++c) {
-      out[c] = grid_ice_.ice_area[c] > 0 ? sign * g[c] / grid_ice_.ice_area[c] : 0.0;
+      const double a = clipped ? grid_ice_.concentration[c] * grid_.cell_area(c)
+                               : grid_ice_.ice_area[c];
+      out[c] = a > 0 ? sign * g[c] / a : 0.0;
     }
   };
   auto& ex = exports_;
@@ -362,28 +366,52 @@ void Model::remap_and_export() {
   }
   over_ice(elements_.surface_temperature, 1.0, ex[idx("Si_t")]);
   if (tau_air_x_.size() == n) {
-    over_ice(tau_air_x_, 1.0, ex[idx("Faii_taux")]);
-    over_ice(tau_air_y_, 1.0, ex[idx("Faii_tauy")]);
+    over_ice(tau_air_x_, 1.0, ex[idx("Faii_taux")], true);
+    over_ice(tau_air_y_, 1.0, ex[idx("Faii_tauy")], true);
   }
-  if (thermo_->enabled() && thermo_->element_fluxes().melth.size() == n) {
-    const auto& fl = thermo_->element_fluxes();
-    over_ice(fl.melth, 1.0, ex[idx("Fioi_melth")]);
-    over_ice(fl.swpen, 1.0, ex[idx("Fioi_swpen")]);
-    over_ice(fl.meltw, 1.0, ex[idx("Fioi_meltw")]);
-    over_ice(fl.salt, 1.0, ex[idx("Fioi_salt")]);
-    over_ice(fl.lat, 1.0, ex[idx("Faii_lat")]);
-    over_ice(fl.sen, 1.0, ex[idx("Faii_sen")]);
-    over_ice(fl.lwup, 1.0, ex[idx("Faii_lwup")]);
-    over_ice(fl.evap, 1.0, ex[idx("Faii_evap")]);
-    over_ice(fl.swnet, 1.0, ex[idx("Faii_swnet")]);
+  if (thermo_->enabled()) {
+    // Thermodynamic fluxes per unit ice area, for a host that multiplies them by
+    // Si_ifrac × cell area: what each element gave over the step, mapped with the
+    // end-of-step weights and divided by the clipped ice area of the cell, so that
+    // Si_ifrac A_c F_c dt equals what the ice gave (G2). An element always covers cells where
+    // it is ice, so only the share of elements removed in the step can meet a cell without
+    // ice; that share waits for the next step with ice there (nothing is lost).
+    const auto& t = thermo_->export_totals();
+    static const char* const kNames[] = {"Fioi_melth", "Fioi_swpen", "Fioi_meltw",
+                                         "Fioi_salt",  "Faii_lat",   "Faii_sen",
+                                         "Faii_lwup",  "Faii_swnet", "Faii_evap"};
+    const std::size_t nflux = std::size(kNames);
+    if (pending_flux_.size() != nflux) pending_flux_.assign(nflux, std::vector<double>(nc, 0.0));
+    std::vector<double> albedo_area(nc, 0.0);
+    for (std::size_t k = 0; k <= nflux; ++k) {
+      std::vector<double> total = t.element.size() == ThermoStage::kExportTotals &&
+                                          t.element[k].size() == n
+                                      ? weights_.to_grid(t.element[k])
+                                      : std::vector<double>(nc, 0.0);
+      if (k == nflux) {  // albedo_area: an intensive mean, no carry-over
+        albedo_area = total;
+        break;
+      }
+      auto& pend = pending_flux_[k];
+      auto& out = ex[idx(kNames[k])];
+      for (std::size_t c = 0; c < nc; ++c) {
+        pend[c] += total[c] + (t.removed.empty() ? 0.0 : t.removed[k][c]);
+        const double a = grid_ice_.concentration[c] * grid_.cell_area(c);
+        out[c] = a > 0 ? pend[c] / (a * last_dt_) : 0.0;
+        if (a > 0) pend[c] = 0.0;
+      }
+    }
     for (const char* a : {"Si_avsdr", "Si_avsdf", "Si_anidr", "Si_anidf"}) {
-      over_ice(fl.albedo, 1.0, ex[idx(a)]);  // broadband albedo in all four bands
+      auto& out = ex[idx(a)];  // broadband albedo in all four bands
+      for (std::size_t c = 0; c < nc; ++c) {
+        out[c] = grid_ice_.ice_area[c] > 0 ? albedo_area[c] / grid_ice_.ice_area[c] : 0.0;
+      }
     }
   }
   if (tau_ocean_x_.size() == n) {
     // Fioi_tau*: the stress of the ice on the ocean, the opposite of the ocean's on the ice.
-    over_ice(tau_ocean_x_, -1.0, ex[idx("Fioi_taux")]);
-    over_ice(tau_ocean_y_, -1.0, ex[idx("Fioi_tauy")]);
+    over_ice(tau_ocean_x_, -1.0, ex[idx("Fioi_taux")], true);
+    over_ice(tau_ocean_y_, -1.0, ex[idx("Fioi_tauy")], true);
   }
   // Exported vectors are eastward/northward (CICE's convention): rotate from grid x/y.
   for (const auto& [xn, yn] : {std::pair{"Faii_taux", "Faii_tauy"}, std::pair{"Fioi_taux", "Fioi_tauy"}}) {
@@ -417,6 +445,7 @@ void Model::rebuild_neighbors() {
     permute(tau_air_y_);
     permute(tau_ocean_x_);
     permute(tau_ocean_y_);
+    thermo_->permute_elements(perm);
   }
   contact_->on_rebuild(elements_, neighbors_->pairs());
   needs_rebuild_ = false;
@@ -507,6 +536,7 @@ void Model::advance(double dt_couple) {
   }
   stages_.push_back(Stage::Remap);
   stages_.push_back(Stage::Export);
+  last_dt_ = dt_couple;
   remap_and_export();
   ++stats_.coupling_steps;
   time_ += dt_couple;

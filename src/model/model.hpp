@@ -143,6 +143,9 @@ class Model {
   // Unit vector of the local east direction in grid (x, y) coordinates per cell; north is
   // k × east (the projections are conformal). Imported and exported vectors are east/north.
   std::vector<double> east_x_, east_y_;
+  // Thermodynamic export totals per cell (J, kg) not yet handed over (cells without ice).
+  std::vector<std::vector<double>> pending_flux_;
+  double last_dt_ = 1.0;  // s, the last coupling interval
   GridSampler sampler_;
   RemapWeights weights_;
   GridIceState grid_ice_;

@@ -263,6 +263,7 @@ bool ThermoStage::step(const ThermoInputs& in, const RemapWeights& w, const Grid
   for (std::size_t i = 0; i < n; ++i) heat_e[i] = per[i].heat_to_ocean;
 
   // 2. Lateral melt where the water is above freezing (slab or fixed ocean).
+  std::vector<thermo::LateralMeltBooking> lat;
   if (lateral_.m1 > 0) {
     std::vector<double> cell_mass = w.to_grid([&] {
       std::vector<double> m(n);
@@ -278,7 +279,6 @@ bool ThermoStage::step(const ThermoInputs& in, const RemapWeights& w, const Grid
     thermo::lateral_melt_fractions(lateral_, slab_params_, sst_cells, sal_cells,
                                    grid_->cell_areas(), cell_mass, in.dt, frac_cell);
     const std::vector<double> frac_e = w.to_elements_per_ice_area(frac_cell);
-    std::vector<thermo::LateralMeltBooking> lat;
     const thermo::LateralMeltBooking lt = kernel_->apply_lateral_melt(cols, frac_e, &lat, remove);
     budget_.terms.add_lateral(lt);
     for (std::size_t i = 0; i < n; ++i) heat_e[i] += lat[i].heat_to_ocean;
@@ -289,6 +289,7 @@ bool ThermoStage::step(const ThermoInputs& in, const RemapWeights& w, const Grid
   const std::vector<double> ice_heat_c = w.to_grid(heat_e);  // J per cell, before removal
   std::size_t nremove = 0;
   for (std::size_t i = 0; i < n; ++i) nremove += remove[i] ? 1 : 0;
+  book_cell_totals(w, e, per, lat, remove, zp);
   if (nremove > 0) {
     std::vector<char> keep(n, 1);
     for (std::size_t i = 0; i < n; ++i) {
@@ -304,6 +305,7 @@ bool ThermoStage::step(const ThermoInputs& in, const RemapWeights& w, const Grid
     const std::vector<double> removal_c = w.to_grid(removal_heat);
     for (std::size_t c = 0; c < nc; ++c) removal_heat_c_[c] = removal_c[c];
     e.compact(keep);
+    compact_totals(keep);
     auto compact_vec = [&keep](std::vector<double>& v) {
       std::size_t k = 0;
       for (std::size_t i = 0; i < v.size(); ++i) {
@@ -347,6 +349,61 @@ bool ThermoStage::step(const ThermoInputs& in, const RemapWeights& w, const Grid
   return changed;
 }
 
+void ThermoStage::book_cell_totals(const RemapWeights& w, const ElementStore& e,
+                                   const std::vector<ColumnBudget>& per,
+                                   const std::vector<thermo::LateralMeltBooking>& lat,
+                                   const std::vector<char>& remove,
+                                   const thermo::ZeroLayerParams& zp) {
+  const std::size_t n = e.size();
+  totals_.element.assign(kExportTotals, std::vector<double>(n, 0.0));
+  std::vector<std::vector<double>> gone(kExportTotals, std::vector<double>(n, 0.0));
+  bool any_removed = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (e.is_fixed(i)) continue;
+    const ColumnBudget& b = per[i];
+    const thermo::LateralMeltBooking l = lat.empty() ? thermo::LateralMeltBooking{} : lat[i];
+    thermo::RemovalBooking r{};
+    if (remove[i]) r = thermo::book_removal(zp, e.ice_volume[i], e.snow_volume[i]);
+    const double v[kExportTotals] = {
+        b.heat_to_ocean - b.sw_penetrating + l.heat_to_ocean + r.heat_to_ocean,
+        b.sw_penetrating,
+        b.freshwater_to_ocean + l.freshwater_to_ocean + r.freshwater_to_ocean,
+        b.salt_to_ocean + l.salt_to_ocean + r.salt_to_ocean,
+        b.heat_latent,
+        b.heat_sensible,
+        b.lw_up,
+        b.sw_absorbed + b.sw_penetrating,
+        b.sublimation_ice + b.sublimation_snow - b.condensation_snow - b.condensation_ice,
+        b.albedo * e.ice_area[i]};
+    auto& dest = remove[i] ? gone : totals_.element;
+    any_removed = any_removed || remove[i];
+    for (std::size_t k = 0; k < kExportTotals; ++k) dest[k][i] = v[k];
+  }
+  // Removed elements leave the store: their share goes to the cells they covered.
+  totals_.removed.assign(kExportTotals, std::vector<double>(grid_->size(), 0.0));
+  if (any_removed) {
+    for (std::size_t k = 0; k < kExportTotals; ++k) totals_.removed[k] = w.to_grid(gone[k]);
+  }
+}
+
+void ThermoStage::compact_totals(const std::vector<char>& keep) {
+  for (auto& v : totals_.element) {
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (keep[i]) v[k++] = v[i];
+    }
+    v.resize(k);
+  }
+}
+
+void ThermoStage::permute_elements(const std::vector<std::size_t>& perm) {
+  for (auto& v : totals_.element) {
+    if (v.size() != perm.size()) continue;
+    const std::vector<double> old = v;
+    for (std::size_t k = 0; k < perm.size(); ++k) v[k] = old[perm[k]];
+  }
+}
+
 bool ThermoStage::create_from_frazil(ElementStore& e, const GridIceState& ice) {
   const double area = constants::kPi * new_radius_ * new_radius_ / new_eta_;
   const double volume = area * options_.h_min_new;
@@ -382,6 +439,7 @@ bool ThermoStage::create_from_frazil(ElementStore& e, const GridIceState& ice) {
       init.ice_volume = volume;
       init.surface_temperature = sst_[c];
       e.add(init);
+      for (auto& v : totals_.element) v.push_back(0.0);
       ++budget_.created;
       placed = created = true;
     }

@@ -3,6 +3,7 @@
 // element, lateral melt, removal of vanished elements, the open-water mixed layer with
 // frazil, and new elements from frazil; with the ice+snow mass budget closed to round-off.
 // Owned and called by Model::advance; the physics lives in src/thermo.
+#include <iterator>
 #include <memory>
 #include <string>
 #include <utility>
@@ -70,19 +71,38 @@ class ThermoStage {
   };
   const ElementFluxes& element_fluxes() const { return fluxes_; }
 
+  /// What the ice gave the ocean and the atmosphere over the last step (J or kg), for the
+  /// Export stage: per element (extensive, in the store's current order: the Model permutes
+  /// them with the elements) and, for elements removed in the step, per cell. Quantities,
+  /// in kExportTotalNames order: melth (heat, without the penetrating shortwave), swpen,
+  /// meltw, salt, lat, sen, lwup, swnet (J; evap in kg), and albedo_area (α A, m2).
+  static constexpr const char* kExportTotalNames[] = {"melth", "swpen", "meltw", "salt",
+                                                      "lat",   "sen",   "lwup",  "swnet",
+                                                      "evap",  "albedo_area"};
+  static constexpr std::size_t kExportTotals = std::size(kExportTotalNames);
+  struct ExportTotals {
+    std::vector<std::vector<double>> element;  // [k][element]
+    std::vector<std::vector<double>> removed;  // [k][cell]
+  };
+  const ExportTotals& export_totals() const { return totals_; }
+  /// Reorder the per-element totals with the elements (new k = old perm[k]).
+  void permute_elements(const std::vector<std::size_t>& perm);
+
   /// The state a later step depends on (slab SST and frazil per cell) and the last step's
   /// element fluxes (read by the Export stage), for an exact restart.
   struct State {
     std::vector<double> sst, frazil;
     ElementFluxes fluxes;
     StepBudget budget;
+    ExportTotals totals;
   };
-  State state() const { return {sst_, frazil_, fluxes_, budget_}; }
+  State state() const { return {sst_, frazil_, fluxes_, budget_, totals_}; }
   void restore(State s) {
     sst_ = std::move(s.sst);
     frazil_ = std::move(s.frazil);
     fluxes_ = std::move(s.fluxes);
     budget_ = s.budget;
+    totals_ = std::move(s.totals);
   }
   /// The choices that fix the state's layout ("model/atmosphere/ocean"), for restart checks.
   std::string layout() const {
@@ -93,6 +113,11 @@ class ThermoStage {
   void element_forcing(const ThermoInputs& in, const RemapWeights& w, const ElementStore& e);
   void atmosphere_on_cells(const ThermoInputs& in, std::vector<thermo::OpenWaterForcing>& f) const;
   bool create_from_frazil(ElementStore& e, const GridIceState& ice);
+  void book_cell_totals(const RemapWeights& w, const ElementStore& e,
+                        const std::vector<thermo::ColumnBudget>& per,
+                        const std::vector<thermo::LateralMeltBooking>& lat,
+                        const std::vector<char>& remove, const thermo::ZeroLayerParams& zp);
+  void compact_totals(const std::vector<char>& keep);
 
   const Grid* grid_;
   bool enabled_ = false;
@@ -118,6 +143,7 @@ class ThermoStage {
   std::vector<double> sw_e_, lw_e_, ta_e_, qa_e_, wind_e_, rho_e_, snow_e_, rain_e_, tw_e_,
       sw_water_e_, stress_e_, qocn_e_, sens_e_, lat_e_;
   ElementFluxes fluxes_;
+  ExportTotals totals_;
   StepBudget budget_;
 };
 

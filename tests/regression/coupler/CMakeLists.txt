@@ -6,19 +6,8 @@ add_floes_test(coupler_bmi SOURCES test_bmi.cpp DEPS floes_coupler LABELS regres
 add_floes_test(coupler_c_api SOURCES test_c_api.cpp DEPS floes_c LABELS regression TIMEOUT 120)
 
 # G2: heat and fresh water given to the slab ocean through the API balance the ice budget
-# (1e-12). Built but NOT yet registered in CTest: it fails by up to ~7 % per step because
-#  (1) Model::remap_and_export divides the over-ice fluxes by the gridded ice area, while a
-#      host multiplies them by Si_ifrac * cell area, which is clipped at 1 (water and heat
-#      of over-full cells are lost); dividing the Fioi_* fluxes by
-#      concentration * cell area instead fixes it, and
-#  (2) the thermo stage's per-element fluxes are not permuted when the neighbor rebuild
-#      reorders the elements, so after a reorder the exports mix up elements; permuting
-#      them with the other per-element arrays in Model::rebuild_neighbors fixes it.
-# With both changes the test passes with a largest relative step residual of 6e-19.
-# Run it by hand (build-*/tests/regression/coupler/coupler_g2); register it with
-# add_floes_test once both are fixed in src/model.
-add_executable(coupler_g2 test_g2_budget.cpp)
-target_link_libraries(coupler_g2 PRIVATE floes_options floes_coupler GTest::gtest GTest::gtest_main)
+# to 1e-12 every step, with and without lateral melt.
+add_floes_test(coupler_g2 SOURCES test_g2_budget.cpp DEPS floes_coupler LABELS regression TIMEOUT 120)
 target_include_directories(coupler_g2 PRIVATE "${PROJECT_SOURCE_DIR}/coupler/examples")
 
 # The examples' scene through the Model directly (`floes run` semantics), same slab ocean.

@@ -87,14 +87,19 @@ G2Result run_g2(const std::string& scene) {
     for (std::size_t c = 0; c < n; ++c) {
       if (mask[c] == 1) w_unclipped += m.grid_ice().ice_area[c] * fluxes.meltw[c] * dt;
     }
-    const auto& fl = m.thermo().element_fluxes();
+    // Heat and water the ice booked for the ocean this step: per element (columns, lateral
+    // melt) and per cell for the elements removed in the step.
+    const auto& tot = m.thermo().export_totals();
     double h_ice = 0, h_scale = 0;
-    EXPECT_EQ(fl.melth.size(), m.elements().size());
-    for (std::size_t e = 0; e < fl.meltw.size() && e < m.elements().size(); ++e) {
-      const double area_e = m.elements().ice_area[e];
-      w_elements += fl.meltw[e] * area_e * dt;
-      h_ice += ((fl.melth[e] + fl.swpen[e]) * area_e) * dt;
-      h_scale += std::fabs((fl.melth[e] + fl.swpen[e]) * area_e) * dt;
+    for (std::size_t e = 0; e < tot.element[0].size(); ++e) {
+      h_ice += tot.element[0][e] + tot.element[1][e];
+      h_scale += std::fabs(tot.element[0][e]) + std::fabs(tot.element[1][e]);
+      w_elements += tot.element[2][e];
+    }
+    for (std::size_t c = 0; c < n; ++c) {
+      h_ice += tot.removed[0][c] + tot.removed[1][c];
+      h_scale += std::fabs(tot.removed[0][c]) + std::fabs(tot.removed[1][c]);
+      w_elements += tot.removed[2][c];
     }
     EXPECT_LE(std::fabs(h_ocean - h_ice), 1e-12 * h_scale)
         << "step " << step << ": heat to the ocean " << h_ocean << " J, booked by the ice " << h_ice
@@ -123,14 +128,16 @@ TEST(G2, FreshWaterToTheOceanBalancesTheIceBudget) {
   EXPECT_NE(r.water_from_budget, 0.0);  // the scene must exchange water
 }
 
-// The full case: lateral melt's water and heat must reach the ocean too. Disabled until the
-// Export stage carries the lateral-melt, removal and frazil bookings (the water of lateral
-// melt is booked in the ice budget but not exported: ~12 % of the melt water is missing).
-TEST(G2, DISABLED_WithLateralMelt) {
+// With lateral melt on: its water and heat reach the ocean through the same exports (each step
+// is checked inside run_g2 to 1e-12).
+TEST(G2, WithLateralMelt) {
   const G2Result r = run_g2(std::string(FLOES_SOURCE_DIR) +
                             "/tests/regression/coupler/g2_scene_lateral_melt.yaml");
-  std::printf("G2 with lateral melt: water to the ocean %.9e kg, from the ice budget %.9e kg\n",
-              r.water_to_ocean, r.water_from_budget);
+  std::printf("G2 with lateral melt: water to the ocean %.9e kg, from the ice budget %.9e kg, "
+              "largest relative step residual %.3e\n",
+              r.water_to_ocean, r.water_from_budget, r.max_relative);
+  EXPECT_NE(r.water_from_budget, 0.0);
+  EXPECT_LE(r.max_relative, 1e-12);
 }
 
 }  // namespace
