@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "bonds/pair_key.hpp"
@@ -94,6 +95,15 @@ class BondTable {
   std::vector<BondBreakEvent> take_events();
   const BondBreakCounts& counts() const { return counts_; }
   void reset_counts() { counts_ = {}; }
+  /// For an exact restart: after the public arrays are set, put back the version, the counts
+  /// and the pending events (the id lookup is rebuilt from id_i, id_j).
+  void restore_bookkeeping(std::uint64_t version, const BondBreakCounts& counts,
+                           std::vector<BondBreakEvent> events) {
+    version_ = version;
+    counts_ = counts;
+    events_ = std::move(events);
+    rebuild_lookup();
+  }
 
   void clear();
 

@@ -161,7 +161,7 @@ void HopkinsContact::on_rebuild(const ElementStore& e, const PairList& pairs) {
   }
 }
 
-void HopkinsContact::update_trig(const ElementStore& e) {
+void HopkinsContact::update_trig(const ElementStore& e) const {
   const std::size_t n = e.size();
   cos_.resize(n);
   sin_.resize(n);
@@ -540,10 +540,8 @@ double HopkinsContact::max_stiffness(const ElementStore& e) const {
 }
 
 double HopkinsContact::elastic_energy(const ElementStore& e, const Domain& domain) const {
-  // local trig (const)
   double u = 0;
-  auto* self = const_cast<HopkinsContact*>(this);
-  self->update_trig(e);
+  update_trig(e);
   for (std::size_t b = 0; b < bonds_.size(); ++b) {
     if (!bonds_.intact[b]) continue;
     const BondStiffness k = stiffness(b);

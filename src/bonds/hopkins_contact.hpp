@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "bonds/bond_table.hpp"
@@ -94,9 +95,42 @@ class HopkinsContact final : public ContactModel {
   /// Per-pair plastic overlap of the current pair list (m), aligned with the PairList.
   const std::vector<HopkinsContactHistory>& pair_history() const { return hist_; }
 
+  /// Bonds, per-bond constants, per-pair history and clocks, for an exact restart.
+  struct State {
+    BondTable bonds;
+    std::vector<double> kn, ks, sig_t, sig_c, cn, cs;
+    std::uint64_t bond_version = ~0ull;
+    std::vector<IdPair> keys;
+    std::vector<HopkinsContactHistory> hist;
+    std::vector<std::int32_t> pair_bond, bond_pair;
+    std::vector<std::uint32_t> free_pairs;
+    double time = 0, ridged_area = 0;
+  };
+  State state() const {
+    return {bonds_, kn_,   ks_,        sig_t_,     sig_c_,      cn_,   cs_,         bond_version_,
+            keys_,  hist_, pair_bond_, bond_pair_, free_pairs_, time_, ridged_area_};
+  }
+  void restore(State s) {
+    bonds_ = std::move(s.bonds);
+    kn_ = std::move(s.kn);
+    ks_ = std::move(s.ks);
+    sig_t_ = std::move(s.sig_t);
+    sig_c_ = std::move(s.sig_c);
+    cn_ = std::move(s.cn);
+    cs_ = std::move(s.cs);
+    bond_version_ = s.bond_version;
+    keys_ = std::move(s.keys);
+    hist_ = std::move(s.hist);
+    pair_bond_ = std::move(s.pair_bond);
+    bond_pair_ = std::move(s.bond_pair);
+    free_pairs_ = std::move(s.free_pairs);
+    time_ = s.time;
+    ridged_area_ = s.ridged_area;
+  }
+
  private:
   void refresh_bond_constants(const ElementStore& e);
-  void update_trig(const ElementStore& e);
+  void update_trig(const ElementStore& e) const;
   BondWorld world(const ElementStore& e, const Domain& domain, std::size_t b) const;
   /// Branch-free pass over all bonds: force, torques and a failure flag per bond.
   void bond_pass(const ElementStore& e, const Domain& domain);
@@ -121,7 +155,8 @@ class HopkinsContact final : public ContactModel {
   std::vector<std::int32_t> bond_pair_;    // pair index of the bond, -1 when not listed
   std::vector<std::uint32_t> free_pairs_;  // pairs without an intact bond (contact loops)
   // scratch
-  std::vector<double> cos_, sin_, dA_, dr_;
+  mutable std::vector<double> cos_, sin_;  // cos, sin of each element's angle (scratch)
+  std::vector<double> dA_, dr_;
   std::vector<double> bfx_, bfy_, bti_, btj_;  // per-bond force on i and torques
   std::vector<std::uint8_t> ok_;               // 1: the span ends satisfy every criterion
   std::vector<double> okd_, gat_;              // bond-pass scratch (flags, gathered element values)

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "bonds/pair_key.hpp"
@@ -52,6 +53,24 @@ class HertzContact final : public ContactModel {
                   double dt) override;
   double max_stiffness(const ElementStore& elements) const override;
 
+  /// Per-pair springs (aligned with the pair list) and the stiffness bound, for an exact restart.
+  struct State {
+    std::vector<IdPair> keys;
+    std::vector<double> xi;
+    double max_k = 0;
+  };
+  State state() const {
+    State s{keys_, {}, max_k_};
+    for (const History& h : hist_) s.xi.push_back(h.xi);
+    return s;
+  }
+  void restore(State s) {
+    keys_ = std::move(s.keys);
+    hist_.resize(s.xi.size());
+    for (std::size_t k = 0; k < s.xi.size(); ++k) hist_[k].xi = s.xi[k];
+    max_k_ = s.max_k;
+  }
+
  private:
   struct History {
     double xi = 0;  // tangential spring along k x n, m
@@ -59,7 +78,8 @@ class HertzContact final : public ContactModel {
   HertzParams p_;
   std::vector<IdPair> keys_;
   std::vector<History> hist_;
-  double max_k_ = 0;  // largest tangent stiffness seen in the last add_forces, N m-1
+  double max_k_ = 0;  // largest tangent stiffness of the last add_forces, N m-1 (max_stiffness
+                      // also covers a 1 % overlap of the smallest disc)
 };
 
 }  // namespace floes
