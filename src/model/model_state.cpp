@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "bonds/hopkins_contact.hpp"
+#include "contact/hertz.hpp"
 #include "contact/hooke.hpp"
 #include "core/error.hpp"
 #include "model/coupling_fields.hpp"
@@ -122,6 +124,134 @@ std::vector<double*> budget_terms(StepBudget& b) {
           &m.snow_lateral,  &m.removed_snow, &b.mass_before,      &b.mass_after};
 }
 
+void save_keys(StateBundle& s, const std::string& prefix, const std::vector<IdPair>& keys) {
+  std::vector<std::int64_t> lo, hi;
+  for (const IdPair& k : keys) lo.push_back(k.lo), hi.push_back(k.hi);
+  s.integers[prefix + ".lo"] = lo;
+  s.integers[prefix + ".hi"] = hi;
+}
+
+std::vector<IdPair> read_keys(const BundleReader& r, const std::string& prefix) {
+  const auto& lo = r.integers(prefix + ".lo");
+  const auto& hi = r.integers(prefix + ".hi", lo.size());
+  std::vector<IdPair> keys(lo.size());
+  for (std::size_t k = 0; k < lo.size(); ++k) keys[k].lo = lo[k], keys[k].hi = hi[k];
+  return keys;
+}
+
+/// The bond table's arrays and bookkeeping ("bond.*").
+void save_bonds(StateBundle& s, const BondTable& b) {
+  s.integers["bond.id_i"] = b.id_i;
+  s.integers["bond.id_j"] = b.id_j;
+  s.integers["bond.i"] = to_int64(b.i);
+  s.integers["bond.j"] = to_int64(b.j);
+  s.integers["bond.intact"] = to_int64(b.intact);
+  s.reals["bond.width"] = b.width;
+  s.reals["bond.thickness"] = b.thickness;
+  s.reals["bond.rest_length"] = b.rest_length;
+  s.reals["bond.p1ix"] = b.p1ix;
+  s.reals["bond.p1iy"] = b.p1iy;
+  s.reals["bond.p2ix"] = b.p2ix;
+  s.reals["bond.p2iy"] = b.p2iy;
+  s.reals["bond.p1jx"] = b.p1jx;
+  s.reals["bond.p1jy"] = b.p1jy;
+  s.reals["bond.p2jx"] = b.p2jx;
+  s.reals["bond.p2jy"] = b.p2jy;
+  s.reals["bond.chi1"] = b.chi1;
+  s.reals["bond.chi2"] = b.chi2;
+  s.integers["bond.version"] = {static_cast<std::int64_t>(b.version())};
+  const BondBreakCounts& c = b.counts();
+  s.integers["bond.counts"] = {
+      static_cast<std::int64_t>(c.full_tension), static_cast<std::int64_t>(c.full_compression),
+      static_cast<std::int64_t>(c.full_shear), static_cast<std::int64_t>(c.partial)};
+  std::vector<double> et, ex, ey;
+  std::vector<std::int64_t> emode, ei, ej, efull;
+  for (const BondBreakEvent& ev : b.events()) {
+    et.push_back(ev.time);
+    ex.push_back(ev.x);
+    ey.push_back(ev.y);
+    emode.push_back(static_cast<std::int64_t>(ev.mode));
+    ei.push_back(ev.id_i);
+    ej.push_back(ev.id_j);
+    efull.push_back(ev.full ? 1 : 0);
+  }
+  s.reals["bond.event.time"] = et;
+  s.reals["bond.event.x"] = ex;
+  s.reals["bond.event.y"] = ey;
+  s.integers["bond.event.mode"] = emode;
+  s.integers["bond.event.id_i"] = ei;
+  s.integers["bond.event.id_j"] = ej;
+  s.integers["bond.event.full"] = efull;
+}
+
+void read_local_indices(const BundleReader& r, const char* name, std::size_t nb,
+                        std::size_t n_elements, std::vector<std::uint32_t>& out) {
+  for (std::int64_t v : r.integers(name, nb)) {
+    if (v < 0 || static_cast<std::size_t>(v) >= n_elements) {
+      throw Error(std::string("restart entry '") + name + "' refers to an element beyond the " +
+                  std::to_string(n_elements) + " of 'element.id'");
+    }
+    out.push_back(static_cast<std::uint32_t>(v));
+  }
+}
+
+void read_bonds(const BundleReader& r, std::size_t n_elements, BondTable& b) {
+  b.clear();
+  const std::size_t nb = r.integers("bond.id_i").size();
+  b.id_i = r.integers("bond.id_i", nb);
+  b.id_j = r.integers("bond.id_j", nb);
+  read_local_indices(r, "bond.i", nb, n_elements, b.i);
+  read_local_indices(r, "bond.j", nb, n_elements, b.j);
+  for (std::int64_t v : r.integers("bond.intact", nb)) b.intact.push_back(v ? 1 : 0);
+  b.width = r.reals("bond.width", nb);
+  b.thickness = r.reals("bond.thickness", nb);
+  b.rest_length = r.reals("bond.rest_length", nb);
+  b.p1ix = r.reals("bond.p1ix", nb);
+  b.p1iy = r.reals("bond.p1iy", nb);
+  b.p2ix = r.reals("bond.p2ix", nb);
+  b.p2iy = r.reals("bond.p2iy", nb);
+  b.p1jx = r.reals("bond.p1jx", nb);
+  b.p1jy = r.reals("bond.p1jy", nb);
+  b.p2jx = r.reals("bond.p2jx", nb);
+  b.p2jy = r.reals("bond.p2jy", nb);
+  b.chi1 = r.reals("bond.chi1", nb);
+  b.chi2 = r.reals("bond.chi2", nb);
+  const auto& c = r.integers("bond.counts", 4);
+  BondBreakCounts counts;
+  counts.full_tension = static_cast<std::uint64_t>(c[0]);
+  counts.full_compression = static_cast<std::uint64_t>(c[1]);
+  counts.full_shear = static_cast<std::uint64_t>(c[2]);
+  counts.partial = static_cast<std::uint64_t>(c[3]);
+  const std::size_t ne = r.reals("bond.event.time").size();
+  const auto& et = r.reals("bond.event.time", ne);
+  const auto& ex = r.reals("bond.event.x", ne);
+  const auto& ey = r.reals("bond.event.y", ne);
+  const auto& emode = r.integers("bond.event.mode", ne);
+  const auto& ei = r.integers("bond.event.id_i", ne);
+  const auto& ej = r.integers("bond.event.id_j", ne);
+  const auto& efull = r.integers("bond.event.full", ne);
+  std::vector<BondBreakEvent> events(ne);
+  for (std::size_t k = 0; k < ne; ++k) {
+    if (emode[k] < 0 || emode[k] > static_cast<std::int64_t>(BondFailureMode::Shear)) {
+      throw Error("restart entry 'bond.event.mode' holds " + std::to_string(emode[k]));
+    }
+    events[k].time = et[k];
+    events[k].x = ex[k];
+    events[k].y = ey[k];
+    events[k].mode = static_cast<BondFailureMode>(emode[k]);
+    events[k].id_i = ei[k];
+    events[k].id_j = ej[k];
+    events[k].full = efull[k] != 0;
+  }
+  b.restore_bookkeeping(static_cast<std::uint64_t>(r.integer("bond.version")), counts,
+                        std::move(events));
+}
+
+template <class T>
+std::vector<T> narrow(const std::vector<std::int64_t>& v) {
+  return std::vector<T>(v.begin(), v.end());
+}
+
 }  // namespace
 
 void Model::save_state(StateBundle& s) const {
@@ -220,6 +350,36 @@ void Model::save_state(StateBundle& s) const {
       s.integers["contact.history.sorted"] = to_int64(c.history.sorted);
       s.integers["contact.history.old_index"] = c.history.old_index;
       s.integers["contact.history.carried"] = {static_cast<std::int64_t>(c.history.carried)};
+    } else if (const auto* hz = dynamic_cast<const HertzContact*>(contact_.get())) {
+      const HertzContact::State c = hz->state();
+      save_keys(s, "contact.keys", c.keys);
+      s.reals["contact.spring"] = c.xi;
+      s.reals["contact.max_k"] = {c.max_k};
+    } else if (const auto* hp = dynamic_cast<const HopkinsContact*>(contact_.get())) {
+      const HopkinsContact::State c = hp->state();
+      save_bonds(s, c.bonds);
+      s.reals["contact.bond_kn"] = c.kn;
+      s.reals["contact.bond_ks"] = c.ks;
+      s.reals["contact.bond_sigma_t"] = c.sig_t;
+      s.reals["contact.bond_sigma_c"] = c.sig_c;
+      s.reals["contact.bond_cn"] = c.cn;
+      s.reals["contact.bond_cs"] = c.cs;
+      s.integers["contact.bond_version"] = {static_cast<std::int64_t>(c.bond_version)};
+      save_keys(s, "contact.keys", c.keys);
+      std::vector<double> xx, xy, dp;
+      for (const HopkinsContactHistory& ph : c.hist) {
+        xx.push_back(ph.xi_x);
+        xy.push_back(ph.xi_y);
+        dp.push_back(ph.delta_p);
+      }
+      s.reals["contact.spring_x"] = xx;
+      s.reals["contact.spring_y"] = xy;
+      s.reals["contact.plastic_overlap"] = dp;
+      s.integers["contact.pair_bond"] = to_int64(c.pair_bond);
+      s.integers["contact.bond_pair"] = to_int64(c.bond_pair);
+      s.integers["contact.free_pairs"] = to_int64(c.free_pairs);
+      s.reals["contact.time"] = {c.time};
+      s.reals["contact.ridged_area"] = {c.ridged_area};
     } else {
       throw Error("restart: contact model '" + std::string(contact_->name()) +
                   "' cannot save its state yet");
@@ -325,10 +485,50 @@ void Model::restore_state(const StateBundle& s) {
   }
 
   HookeContact::State hs;
+  HertzContact::State hzs;
+  HopkinsContact::State hps;
   auto* hooke = dynamic_cast<HookeContact*>(contact_.get());
-  if (contact_ && !hooke) {
+  auto* hertz = dynamic_cast<HertzContact*>(contact_.get());
+  auto* hopkins = dynamic_cast<HopkinsContact*>(contact_.get());
+  if (contact_ && !hooke && !hertz && !hopkins) {
     throw Error("restart: contact model '" + std::string(contact_->name()) +
                 "' cannot restore its state yet");
+  }
+  if (hertz) {
+    hzs.keys = read_keys(r, "contact.keys");
+    hzs.xi = r.reals("contact.spring", hzs.keys.size());
+    hzs.max_k = r.real("contact.max_k");
+  }
+  if (hopkins) {
+    read_bonds(r, n, hps.bonds);
+    const std::size_t nb = hps.bonds.size();
+    hps.kn = r.reals("contact.bond_kn");  // as of the last refresh (any size)
+    hps.ks = r.reals("contact.bond_ks", hps.kn.size());
+    hps.sig_t = r.reals("contact.bond_sigma_t", hps.kn.size());
+    hps.sig_c = r.reals("contact.bond_sigma_c", hps.kn.size());
+    hps.cn = r.reals("contact.bond_cn", hps.kn.size());
+    hps.cs = r.reals("contact.bond_cs", hps.kn.size());
+    hps.bond_version = static_cast<std::uint64_t>(r.integer("contact.bond_version"));
+    hps.keys = read_keys(r, "contact.keys");
+    const std::size_t np = hps.keys.size();
+    const auto& xx = r.reals("contact.spring_x", np);
+    const auto& xy = r.reals("contact.spring_y", np);
+    const auto& dp = r.reals("contact.plastic_overlap", np);
+    hps.hist.resize(np);
+    for (std::size_t k = 0; k < np; ++k) hps.hist[k] = {xx[k], xy[k], dp[k]};
+    hps.pair_bond = narrow<std::int32_t>(r.integers("contact.pair_bond", np));
+    hps.bond_pair = narrow<std::int32_t>(r.integers("contact.bond_pair"));
+    hps.free_pairs = narrow<std::uint32_t>(r.integers("contact.free_pairs"));
+    for (std::int32_t v : hps.pair_bond) {
+      if (v >= static_cast<std::int64_t>(nb)) {
+        throw Error("restart entry 'contact.pair_bond' is out of range");
+      }
+    }
+    for (std::uint32_t v : hps.free_pairs) {
+      if (v >= np) throw Error("restart entry 'contact.free_pairs' is out of range");
+    }
+    hps.time = r.real("contact.time");
+    hps.ridged_area = r.real("contact.ridged_area");
   }
   if (hooke) {
     const std::size_t np = ns.pairs.size();
@@ -358,7 +558,7 @@ void Model::restore_state(const StateBundle& s) {
   {
     const auto fl = flux_arrays(ts.fluxes);
     for (std::size_t k = 0; k < fl.size(); ++k) {
-      *fl[k] = r.reals_0_or(std::string("thermo.flux.") + kFluxNames[k], n);
+      *fl[k] = r.reals(std::string("thermo.flux.") + kFluxNames[k]);
     }
     const auto terms = budget_terms(ts.budget);
     const auto& bv = r.reals("thermo.budget", terms.size());
@@ -371,10 +571,6 @@ void Model::restore_state(const StateBundle& s) {
   std::vector<std::uint8_t> mobile;
   for (std::int64_t v : r.integers("forcing.mobile"))
     mobile.push_back(static_cast<std::uint8_t>(v));
-  if (!mobile.empty() && mobile.size() != n) {
-    throw Error("restart entry 'forcing.mobile' has " + std::to_string(mobile.size()) +
-                " values, expected 0 or " + std::to_string(n));
-  }
   std::vector<Stage> stages;
   for (std::int64_t v : r.integers("model.stages")) {
     if (v < 0 || v > static_cast<std::int64_t>(Stage::Export)) {
@@ -390,18 +586,20 @@ void Model::restore_state(const StateBundle& s) {
   st.element_substeps = r.real("model.stats.element_substeps");
   st.last_dt_stable = r.real("model.stats.last_dt_stable");
 
-  // Everything read and checked: replace the state.
-  uw_ = r.reals_0_or("forcing.uw", n);
-  vw_ = r.reals_0_or("forcing.vw", n);
-  coriolis_ = r.reals_0_or("forcing.coriolis", n);
-  fext_x_ = r.reals_0_or("forcing.fext_x", n);
-  fext_y_ = r.reals_0_or("forcing.fext_y", n);
+  // Everything read and checked: replace the state. The per-element forcing and flux arrays
+  // are put back as saved, whatever their size: they belong to the element set of the step
+  // that filled them (the element fluxes, e.g., to the elements before frazil creation).
+  uw_ = r.reals("forcing.uw");
+  vw_ = r.reals("forcing.vw");
+  coriolis_ = r.reals("forcing.coriolis");
+  fext_x_ = r.reals("forcing.fext_x");
+  fext_y_ = r.reals("forcing.fext_y");
   kick_fx_ = r.reals("forcing.kick_fx");
   kick_fy_ = r.reals("forcing.kick_fy");
-  tau_air_x_ = r.reals_0_or("forcing.tau_air_x", n);
-  tau_air_y_ = r.reals_0_or("forcing.tau_air_y", n);
-  tau_ocean_x_ = r.reals_0_or("forcing.tau_ocean_x", n);
-  tau_ocean_y_ = r.reals_0_or("forcing.tau_ocean_y", n);
+  tau_air_x_ = r.reals("forcing.tau_air_x");
+  tau_air_y_ = r.reals("forcing.tau_air_y");
+  tau_ocean_x_ = r.reals("forcing.tau_ocean_x");
+  tau_ocean_y_ = r.reals("forcing.tau_ocean_y");
   mobile_ = std::move(mobile);
   elements_ = std::move(e);
   imports_ = std::move(imports);
@@ -414,6 +612,8 @@ void Model::restore_state(const StateBundle& s) {
   }
   if (neighbors_) neighbors_->restore(std::move(ns));
   if (hooke) hooke->restore(std::move(hs));
+  if (hertz) hertz->restore(std::move(hzs));
+  if (hopkins) hopkins->restore(std::move(hps));
   thermo_->restore(std::move(ts));
   time_ = r.real("model.time");
   needs_rebuild_ = r.integer("model.needs_rebuild") != 0;

@@ -8,7 +8,9 @@
 //   D  A's restart at 4 d (a history end) -> 10 d.
 // Asserted: restart files byte for byte equal (B's at 5 d = A's at 5 d; C's and D's at 10 d
 // = A's), and every history variable with a time dimension of A equals B's records followed
-// by C's, and A's records from 4 d on equal D's, bit for bit.
+// by C's, and A's records from 4 d on equal D's, bit for bit. The scene runs with the hooke
+// contact (thermodynamics, slab ocean with frazil, element creation and removal, contacts)
+// and again with the hopkins contact (bonds breaking and ridging as well).
 #include <gtest/gtest.h>
 #include <netcdf.h>
 
@@ -129,28 +131,57 @@ void expect_records(const std::string& whole_path, std::size_t offset,
   }
 }
 
+/// The four runs of the header comment under `root`, with `extra` overrides on the scene.
+void run_variant(const std::string& root, const std::vector<std::string>& extra) {
+  auto with = [&](std::vector<std::string> sets) {
+    sets.insert(sets.begin(), extra.begin(), extra.end());
+    return sets;
+  };
+  run(root + "/A", with({}));
+  run(root + "/B", with({"run.duration=5 day", "restart.interval=0"}));
+  run(root + "/C", with({"restart.interval=0",
+                         "restart.file=" + root + "/B/floes_restart.2000-03-06-00000.nc"}));
+  run(root + "/D", with({"restart.interval=0",
+                         "restart.file=" + root + "/A/floes_restart.2000-03-05-00000.nc"}));
+}
+
+/// B's stop, C's and D's continuation against the continuous run A, bit for bit.
+void expect_exact_restarts(const std::string& root) {
+  // B stops at 5 d with a restart: the same file as A's mid-run restart at 5 d.
+  expect_same_restart(root + "/B/floes_restart.2000-03-06-00000.nc",
+                      root + "/A/floes_restart.2000-03-06-00000.nc");
+  // 5 d lies inside the history interval (4 d, 6 d]: B writes 2 records, C 3.
+  expect_same_restart(root + "/C/floes_restart.2000-03-11-00000.nc",
+                      root + "/A/floes_restart.2000-03-11-00000.nc");
+  expect_records(root + "/A/floes_history.nc", 0,
+                 {root + "/B/floes_history.nc", root + "/C/floes_history.nc"});
+  // 4 d is a history interval end.
+  expect_same_restart(root + "/D/floes_restart.2000-03-11-00000.nc",
+                      root + "/A/floes_restart.2000-03-11-00000.nc");
+  expect_records(root + "/A/floes_history.nc", 2, {root + "/D/floes_history.nc"});
+}
+
+std::int64_t next_id(const StateBundle& b) {
+  return b.integers.at("element.next_id")[0];
+}
+std::size_t element_count(const StateBundle& b) {
+  return b.integers.at("element.id").size();
+}
+
 class RestartR1 : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     fs::remove_all("r1");
-    run("r1/A", {});
-    run("r1/B", {"run.duration=5 day", "restart.interval=0"});
-    run("r1/C", {"restart.interval=0", "restart.file=r1/B/floes_restart.2000-03-06-00000.nc"});
-    run("r1/D", {"restart.interval=0", "restart.file=r1/A/floes_restart.2000-03-05-00000.nc"});
+    run_variant("r1", {});
   }
 };
 
 TEST_F(RestartR1, SceneHasCreationRemovalContactsAndAWarmSlab) {
-  const StateBundle d1 = read_restart("r1/A/floes_restart.2000-03-02-00000.nc");
   const StateBundle d5 = read_restart("r1/A/floes_restart.2000-03-06-00000.nc");
   const StateBundle d10 = read_restart("r1/A/floes_restart.2000-03-11-00000.nc");
-  const auto next = [](const StateBundle& b) { return b.integers.at("element.next_id")[0]; };
-  const auto count = [](const StateBundle& b) { return b.integers.at("element.id").size(); };
   // Removal before the restart, creation after it (ids are never reused).
-  EXPECT_LT(count(d5), static_cast<std::size_t>(next(d5)));
-  EXPECT_GT(next(d10), next(d5));
-  EXPECT_GT(next(d5), 0);
-  (void)d1;
+  EXPECT_LT(element_count(d5), static_cast<std::size_t>(next_id(d5)));
+  EXPECT_GT(next_id(d10), next_id(d5));
   // Touching pairs with tangential springs, and a slab that cooled to frazil.
   std::size_t springs = 0;
   for (double v : d5.reals.at("contact.spring_x")) springs += v != 0.0;
@@ -160,22 +191,44 @@ TEST_F(RestartR1, SceneHasCreationRemovalContactsAndAWarmSlab) {
   EXPECT_GT(frazil, 0.0);
 }
 
-TEST_F(RestartR1, FiveDaysStopWritesTheSameRestartAsTheContinuousRun) {
-  expect_same_restart("r1/B/floes_restart.2000-03-06-00000.nc",
-                      "r1/A/floes_restart.2000-03-06-00000.nc");
+TEST_F(RestartR1, TenDaysEqualFivePlusRestartPlusFive) {
+  expect_exact_restarts("r1");
 }
 
-TEST_F(RestartR1, RestartBetweenOutputTimesIsBitForBit) {
-  expect_same_restart("r1/C/floes_restart.2000-03-11-00000.nc",
-                      "r1/A/floes_restart.2000-03-11-00000.nc");
-  // 5 d lies inside the history interval (4 d, 6 d]: B writes 2 records, C 3.
-  expect_records("r1/A/floes_history.nc", 0, {"r1/B/floes_history.nc", "r1/C/floes_history.nc"});
+/// The same scene with the hopkins contact: bonds between discs closer than a tenth of the
+/// smaller radius, soft and weak enough (E = 1 MPa, sigma_t0 = 2 kPa, sigma_c0 = 10 kPa,
+/// c_r = 2 kPa) that the cyclone breaks bonds and ridges the ice through the ten days.
+class RestartR1Hopkins : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    fs::remove_all("r1_hopkins");
+    run_variant("r1_hopkins", {"contact.model=hopkins", "contact.hopkins.initial_bonds=gap",
+                               "contact.hopkins.bond_gap=0.1", "contact.hopkins.E=1e6",
+                               "contact.hopkins.sigma_t0=2e3", "contact.hopkins.sigma_c0=1e4",
+                               "contact.hopkins.c_r=2e3"});
+  }
+};
+
+TEST_F(RestartR1Hopkins, SceneHasBondsBreakingAndRidgingAfterTheRestart) {
+  const StateBundle d5 = read_restart("r1_hopkins/A/floes_restart.2000-03-06-00000.nc");
+  const StateBundle d10 = read_restart("r1_hopkins/A/floes_restart.2000-03-11-00000.nc");
+  const auto full = [](const StateBundle& b) {
+    const auto& c = b.integers.at("bond.counts");  // tension, compression, shear, partial
+    return c[0] + c[1] + c[2];
+  };
+  EXPECT_GT(full(d5), 0);
+  EXPECT_GT(full(d10), full(d5));
+  EXPECT_GT(d10.integers.at("bond.id_i").size(), 100u);  // bonds still in the table
+  const double ridged5 = d5.reals.at("contact.ridged_area")[0];
+  const double ridged10 = d10.reals.at("contact.ridged_area")[0];
+  EXPECT_GT(ridged5, 0.0);
+  EXPECT_GT(ridged10, ridged5);
+  EXPECT_LT(element_count(d5), static_cast<std::size_t>(next_id(d5)));
+  EXPECT_GT(next_id(d10), next_id(d5));
 }
 
-TEST_F(RestartR1, RestartAtAnOutputTimeIsBitForBit) {
-  expect_same_restart("r1/D/floes_restart.2000-03-11-00000.nc",
-                      "r1/A/floes_restart.2000-03-11-00000.nc");
-  expect_records("r1/A/floes_history.nc", 2, {"r1/D/floes_history.nc"});
+TEST_F(RestartR1Hopkins, TenDaysEqualFivePlusRestartPlusFive) {
+  expect_exact_restarts("r1_hopkins");
 }
 
 TEST_F(RestartR1, IncompatibleGridIsAClearErrorNamingTheFile) {
@@ -197,6 +250,19 @@ TEST_F(RestartR1, IncompatibleGridIsAClearErrorNamingTheFile) {
     EXPECT_NE(m.find(file), std::string::npos) << m;
     EXPECT_NE(m.find("grid=6x6"), std::string::npos) << m;
     EXPECT_NE(m.find("grid=5x5"), std::string::npos) << m;
+  }
+}
+
+TEST_F(RestartR1, OtherContactModelIsAClearError) {
+  const std::string file = "r1/B/floes_restart.2000-03-06-00000.nc";
+  try {
+    run("r1/G", {"contact.model=hopkins", "restart.file=" + file});
+    FAIL() << "a hooke restart was accepted by a hopkins run";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(file), std::string::npos) << m;
+    EXPECT_NE(m.find("contact=hooke"), std::string::npos) << m;
+    EXPECT_NE(m.find("contact=hopkins"), std::string::npos) << m;
   }
 }
 
