@@ -406,3 +406,51 @@ TEST(ElementRemoval, MidRunWithTheBudgetClosed) {
               removed, removal_steps.size(), *removal_steps.begin(), *removal_steps.rbegin(),
               worst);
 }
+
+// ---------------------------------------------------------------------------------------
+// hopkins: sub-step sweep of an oscillating bonded pair up to the cfl maximum.
+
+class HopkinsCflSweep : public ::testing::TestWithParam<double> {};
+
+TEST_P(HopkinsCflSweep, BondedPairOscillatesWithBoundedEnergy) {
+  // A disc bonded to a fixed one (direct calibration: F = k_n L s, k_n = E h / l0, L = 2 r,
+  // l0 = 2 r), no damping, no failure, starting at 0.1 m/s away from it: an undamped
+  // oscillator of angular frequency omega = sqrt(k_n L / m) and amplitude v0 / omega. At
+  // every cfl up to 0.5 the energy stays bounded (kinetic energy <= 1.02 of the initial
+  // one) and the largest stretch is the amplitude within 2 %.
+  const double cfl = GetParam();
+  const std::string f = temp_file("bpair.txt",
+                                  "x y r thickness vx kind area\n"
+                                  "2000 2000 500 1.0 0.0 fixed 785398.163397448\n"
+                                  "3000 2000 500 1.0 0.1 mobile 785398.163397448\n");
+  std::ostringstream y;
+  y << "grid: {nx: 8, ny: 4, dx: 1 km, dy: 1 km}\n"
+       "packing: {kind: file, file: "
+    << f
+    << "}\nthermo: {model: none}\n"
+       "contact: {model: hopkins, hopkins: {initial_bonds: gap, calibration: direct, E: 1e9, "
+       "zeta_b: 0, failure: false}}\n"
+       "dynamics: {coriolis: none, ocean_drag: false, cfl: "
+    << cfl << "}\n";
+  Model m(make_config(y.str()));
+  const ElementStore& e = m.elements();
+  const std::size_t k = e.is_fixed(0) ? 1 : 0;
+  const double mass = e.mass[k], x0 = e.x[k], ke0 = m.kinetic_energy();
+  const double omega = std::sqrt(1e9 * 1.0 / 1000.0 * 1000.0 / mass);
+  double ke_max = 0, s_max = 0;
+  for (int step = 0; step < 400; ++step) {  // 400 s, ~75 periods
+    m.advance(1.0);
+    const std::size_t j = e.is_fixed(0) ? 1 : 0;
+    ke_max = std::max(ke_max, m.kinetic_energy());
+    s_max = std::max(s_max, std::fabs(e.x[j] - x0));
+  }
+  EXPECT_LT(ke_max, 1.02 * ke0) << "cfl " << cfl;
+  EXPECT_NEAR(s_max / (0.1 / omega), 1.0, 0.02) << "cfl " << cfl;
+  std::printf(
+      "hopkins cfl %.2f: sub-step %.4f s (omega dt = %.3f), KE_max/KE0 = %.5f, "
+      "s_max/amplitude = %.4f\n",
+      cfl, m.stats().last_dt_stable, omega * m.stats().last_dt_stable, ke_max / ke0,
+      s_max / (0.1 / omega));
+}
+
+INSTANTIATE_TEST_SUITE_P(UpToTheMaximum, HopkinsCflSweep, ::testing::Values(0.05, 0.15, 0.3, 0.5));
