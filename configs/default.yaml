@@ -1,17 +1,20 @@
 # floes default scene — what `floes run` runs with no config file.
 #
 # An idealised basin about 1000 km across, with a coastline and an island, filled with 1.5 m
-# ice in 7.5 km elements. A cyclone (Mehlmann et al. 2021 box-test wind, peak ~11 m/s at
-# 100 km from its centre) crosses the basin diagonally over a clockwise gyre current.
-# Coast elements line the land; the ice converges, shears along the coast and opens leads
-# behind the storm. The atmosphere is the Semtner/Fletcher early-March climatology over a
+# ice in 7.5 km elements bonded into one sheet (Hopkins bonds on the shared edges of the
+# initial power diagram). A cyclone (the Mehlmann et al. 2021 box-test wind shape, peak
+# ~22 m/s at 100 km from its centre) crosses the basin diagonally over a clockwise gyre
+# current. Coast elements line the land; the sheet cracks along lines (leads and ridges, the
+# linear kinematic features of siconc), ridges against the coast and opens behind the storm. The atmosphere is the Semtner/Fletcher early-March climatology over a
 # slab mixed layer at the freezing point: the ice grows, and open water freezes into
-# frazil that becomes new elements. Four days, hourly coupling, 6-hourly mean history.
+# frazil that becomes new elements. Three days, hourly coupling, 6-hourly mean history.
+# The bonds are weak (sigma_t0 = 20 kPa) and the modulus low (E = 0.1 GPa) so that the
+# storm cracks the sheet and the scene runs in well under two minutes on two cores.
 run:
   name: "default: basin with an island under a moving cyclone"
   start: 2000-03-01
   calendar: noleap
-  duration: 4 day
+  duration: 3 day
   coupling_interval: 1 hour
 
 
@@ -47,7 +50,7 @@ forcing:
     kind: cyclone
     center: [250 km, 250 km]
     center_velocity: [51.2 km/day, 51.2 km/day]
-    speed_scale: 30 m/s
+    speed_scale: 60 m/s
     s0: 1e-5
     decay_radius: 100 km
     convergence_angle: 72
@@ -75,8 +78,12 @@ io:
     interval: 6 hour
 
 contact:
-  model: hooke
-  hooke:
-    kn: 5e7 N/m
-    damping_ratio: 0.5
+  model: hopkins
+  hopkins:
+    E: 1e8 Pa
+    sigma_t0: 2e4 Pa
+    sigma_c0: 1e5 Pa
     mu: 0.5
+
+restart:
+  at_end: false            # a demo: no restart file
