@@ -24,21 +24,6 @@ std::string format_seconds(double t) {
   return s.str();
 }
 
-// Levenshtein distance, for "did you mean" suggestions on unknown variable names.
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
-
 std::string name_list(const std::vector<CouplingFieldInfo>& info) {
   std::string s;
   for (const auto& f : info) s += (s.empty() ? "" : ", ") + f.name;

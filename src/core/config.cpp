@@ -12,7 +12,6 @@
 #include "core/units.hpp"
 
 namespace floes {
-namespace {
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
@@ -27,6 +26,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   }
   return prev[b.size()];
 }
+
+namespace {
 
 std::string last_part(const std::string& path) {
   auto p = path.rfind('.');

@@ -92,6 +92,9 @@ class Config {
   std::map<std::string, std::string> where_;  // path -> "file:line" of the value given
 };
 
+/// Levenshtein edit distance between two names (for "did you mean" suggestions).
+std::size_t edit_distance(const std::string& a, const std::string& b);
+
 /// Short human name of a key type ("double", "list of double", ...).
 std::string key_type_name(KeyType t);
 /// A value as text (for describe and to_yaml).
