@@ -195,8 +195,7 @@ const std::vector<std::size_t>& NeighborList::build(ElementStore& e, const Domai
   }
 
   // Order: unshifted pairs by i, then shifted pairs by i (stable counting sort). Every pair
-  // has i < j (local index), so in a sweep over i an element's pairs are all done once the
-  // sweep has passed it (HookeContact::add_forces_sweep relies on this).
+  // has i < j (local index) by construction.
   const std::size_t np = pa.size();
   // Bucket b = i for unshifted pairs, n + i for shifted ones.
   std::vector<std::uint32_t> count(2 * n + 1, 0);

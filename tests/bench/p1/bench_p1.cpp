@@ -1,5 +1,5 @@
 // Benchmark P1 (VERIFICATION.md): the unbonded `hooke` packing of ../shared/peers/lammps run by
-// floes' DEM core (NeighborList + HookeContact + fused velocity Verlet), at one rank.
+// floes' DEM core (NeighborList + HookeContact + velocity Verlet), at one rank.
 //
 //   bench_p1 --data data.jammed --rx 5 --ry 2 --steps 3000 --reps 3
 //
