@@ -17,6 +17,10 @@ int main(int argc, char** argv) {
   long steps = 2000;
   app.add_option("--n", n, "plate of n x n elements");
   app.add_option("--steps", steps, "sub-steps to time");
+  bool no_damping = false, no_failure = false;
+  app.add_flag("--no-damping", no_damping, "zeta_b = 0");
+  app.add_flag("--no-failure", no_failure, "bonds never fail");
+  CLI11_PARSE(app, argc, argv);
   ElementStore e;
   HexLatticeSpec s;
   s.nx = s.ny = n;
@@ -24,10 +28,6 @@ int main(int argc, char** argv) {
   s.thickness = 1.0;
   HexLattice lat = make_hex_lattice(e, s);
   HopkinsParams p;
-  bool no_damping = false, no_failure = false;
-  app.add_flag("--no-damping", no_damping, "zeta_b = 0");
-  app.add_flag("--no-failure", no_failure, "bonds never fail");
-  CLI11_PARSE(app, argc, argv);
   if (no_damping) p.zeta_b = 0;
   if (no_failure) p.failure = false;
   HopkinsContact c(p);
