@@ -10,6 +10,10 @@
 # wind stress integrated over the 150 km fetch (~2e4 N/m, ~7e4 N/m concentrated on the neck)
 # is held by an arch spanning the neck and the ice stops; lower contact.hopkins.sigma_t0
 # (and sigma_c0) by 10-100x to see the arch fail and the ice stream through the neck.
+# Measured through Model::advance: default strengths, no element past the barrier after 2
+# days and the pack at rest (max speed 2e-4 m/s, 0.4 % of the area ridged at the neck);
+# sigma_t0 = 5e3 Pa, sigma_c0 = 2.5e4 Pa: 38 elements through the neck by 45 h and the
+# stream still moving at 0.24 m/s.
 # What to look at: siconc and sispeed downstream of the barrier (history), bond breaks.
 # Stiffness: E = 1e8 Pa (softer than sea ice, to keep the sub-step ~1 s; the elastic
 # strains here are ~1e-4 either way).
