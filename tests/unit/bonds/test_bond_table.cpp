@@ -183,3 +183,44 @@ TEST(HopkinsContactModel, BrokenBondBecomesUnbondedContact) {
   const HopkinsContactGeometry g = hopkins_contact_geometry(p.contact_params(), 0.5, 0.5, 1, 1);
   EXPECT_NEAR(e.fx[0], -g.L_c * g.k_e * 1e-2, 1e-9 * g.L_c * g.k_e);
 }
+
+TEST(HopkinsContactModel, RestartStateContinuesBitForBit) {
+  // an unbonded sliding contact and a bond: the tangential spring and the bond table survive
+  // a save/restore of HopkinsContact::State
+  ElementStore e;
+  e.add(disc(0, 0, 0.5, 1.0));
+  e.add(disc(0.99, 0, 0.5, 1.0));
+  e.add(disc(-1.0, 0, 0.5, 1.0));
+  Domain dom{-10, 10, -10, 10};
+  HopkinsParams p;
+  p.ridging = false;
+  HopkinsContact a(p);
+  a.bonds().add(e, dom, {0, 2, 1.0});
+  PairList pairs;
+  pairs.i = {0, 0};
+  pairs.j = {1, 2};
+  pairs.shifted_begin = 2;
+  a.on_rebuild(e, pairs);
+  e.vy[1] = 1e-4;
+  auto step = [&](HopkinsContact& c, ElementStore& s) {
+    s.y[1] += 1.0 * s.vy[1];
+    s.x[2] -= 1e-6;
+    s.clear_forces();
+    c.add_forces(s, pairs, dom, 1.0);
+  };
+  for (int k = 0; k < 5; ++k) step(a, e);
+  // save
+  const HopkinsContact::State st = a.state();
+  ElementStore e2 = e;
+  for (int k = 0; k < 5; ++k) step(a, e);
+  // restore into a fresh model and continue
+  HopkinsContact b(p);
+  b.restore(st);
+  for (int k = 0; k < 5; ++k) step(b, e2);
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    EXPECT_EQ(e.fx[k], e2.fx[k]);
+    EXPECT_EQ(e.fy[k], e2.fy[k]);
+    EXPECT_EQ(e.torque[k], e2.torque[k]);
+  }
+  EXPECT_NE(e.fy[0], 0.0);  // friction acted
+}
