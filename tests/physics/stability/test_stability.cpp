@@ -22,6 +22,7 @@
 
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "driver/run_loop.hpp"
 #include "model/model.hpp"
 
 using namespace floes;
@@ -454,3 +455,44 @@ TEST_P(HopkinsCflSweep, BondedPairOscillatesWithBoundedEnergy) {
 }
 
 INSTANTIATE_TEST_SUITE_P(UpToTheMaximum, HopkinsCflSweep, ::testing::Values(0.05, 0.15, 0.3, 0.5));
+
+// ---------------------------------------------------------------------------------------
+// 100 years of configs/seasonal_column.yaml (R3 long run).
+
+TEST(LongRun, SeasonalColumnHundredYearsBudgetClosedAndPeriodic) {
+  // The T2 scene as shipped (Semtner/Fletcher climatology, 0.4 m/yr snow, 2 W m-2), run for
+  // 100 noleap years through Model::advance in its 1-hour coupling steps: no failure, the
+  // mass budget closed to 1e-12 at every step, and the last years periodic (annual mean,
+  // maximum and minimum thickness change < 1 cm from year 99 to 100).
+  Schema schema = build_schema();
+  const Config c = Config::from_file(schema, FLOES_SOURCE_DIR "/configs/seasonal_column.yaml");
+  Model m(c);
+  const double dt = c.get_double("run.coupling_interval");
+  const int per_year = static_cast<int>(std::lround(365 * 86400.0 / dt));
+  double worst = 0, mean[2] = {0, 0}, hmax[2] = {0, 0}, hmin[2] = {1e9, 1e9};
+  for (int year = 0; year < 100; ++year) {
+    const int slot = year % 2;
+    mean[slot] = 0;
+    hmax[slot] = 0;
+    hmin[slot] = 1e9;
+    for (int k = 0; k < per_year; ++k) {
+      m.advance(dt);
+      worst = std::max(worst, m.thermo().budget().relative_error());
+      const double h = m.elements().ice_volume[0] / m.elements().ice_area[0];
+      ASSERT_TRUE(std::isfinite(h));
+      mean[slot] += h / per_year;
+      hmax[slot] = std::max(hmax[slot], h);
+      hmin[slot] = std::min(hmin[slot], h);
+    }
+  }
+  EXPECT_LE(worst, 1e-12);
+  EXPECT_LT(std::fabs(mean[1] - mean[0]), 0.01);
+  EXPECT_LT(std::fabs(hmax[1] - hmax[0]), 0.01);
+  EXPECT_LT(std::fabs(hmin[1] - hmin[0]), 0.01);
+  // The kernel's T2 equilibrium (docs/results/t2_years.csv): mean 1.81, max 2.16, min 1.43 m.
+  EXPECT_NEAR(mean[1], 1.8097, 0.01);
+  EXPECT_NEAR(hmax[1], 2.1637, 0.01);
+  EXPECT_NEAR(hmin[1], 1.4324, 0.01);
+  std::printf("seasonal_column, year 100: mean %.4f, max %.4f, min %.4f m; worst budget %.2e\n",
+              mean[1], hmax[1], hmin[1], worst);
+}
