@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "bonds/hopkins_contact.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "io/history_writer.hpp"
@@ -50,6 +51,16 @@ void OutputSchedule::after_step(const Model& model, double dt) {
     if (st.tau_ocean_x.size() != model.elements().size()) {
       st.tau_ocean_x.clear();
       st.tau_ocean_y.clear();
+    }
+    // sicompstren: the ridging strength P_r = c_r h of the hopkins contact (PHYSICS §5), the
+    // largest normal force per unit length an unbonded contact carries (N m-1).
+    st.compressive_strength.clear();
+    if (const HopkinsContact* h = model.hopkins(); h && h->params().ridging) {
+      const ElementStore& e = model.elements();
+      st.compressive_strength.resize(e.size());
+      for (std::size_t i = 0; i < e.size(); ++i) {
+        st.compressive_strength[i] = h->params().c_r * e.thickness(i);
+      }
     }
     impl_->history->add_step(compute_simip_fields(model.grid(), model.elements(),
                                                   model.remap_weights(), model.time(), dt, &st));

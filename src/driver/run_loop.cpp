@@ -83,6 +83,7 @@ int run_scene(const Config& cfg, const RunOptions& opt) {
   const auto t0 = Clock::now();
   auto last_print = t0;
   for (long step = first_step; step < nsteps; ++step) {
+    if (data.active()) data.set_imports(model, model.time() + 0.5 * dt);  // mid-step values
     model.advance(dt);
     output.after_step(model, dt);
     restart.after_step(model, model.time());

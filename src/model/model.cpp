@@ -492,6 +492,8 @@ void Model::run_dynamics(double dt_couple) {
     half_kick(kick_kind_, ocean_, kick_arrays(), 0.5 * dt);
     const double moved = drift(elements_, domain_, dt);
     if (!walls_.empty()) move_walls(walls_, dt);
+    // Instability guard inside the step: drift returns dt · max |v| (NaN fails the test too).
+    if (!(moved <= dt * max_speed_)) check_state(time_ + (s + 1) * dt);
     if (neighbors_ && (needs_rebuild_ || neighbors_->needs_rebuild(elements_, domain_, moved))) {
       rebuild_neighbors();
     }
@@ -499,6 +501,12 @@ void Model::run_dynamics(double dt_couple) {
     half_kick(kick_kind_, ocean_, kick_arrays(), 0.5 * dt);
     if (contact_) contact_->after_substep(elements_, neighbors_->pairs(), domain_, dt);
     if (drag) accumulate_ocean_stress(1.0 / nsub);
+  }
+  // Without a neighbor list nothing else wraps positions into a periodic domain.
+  if (!neighbors_ && (domain_.periodic_x || domain_.periodic_y)) {
+    for (std::size_t i = 0; i < elements_.size(); ++i) {
+      domain_.wrap_position(elements_.x[i], elements_.y[i]);
+    }
   }
   stats_.substeps += nsub;
   stats_.element_substeps += static_cast<double>(nsub) * static_cast<double>(n);

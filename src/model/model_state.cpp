@@ -107,13 +107,6 @@ std::string layout_fingerprint(const Grid& grid, const Domain& d, const ContactM
   return s.str();
 }
 
-const char* const kFluxNames[] = {"melth", "meltw", "salt", "swpen", "lat",
-                                  "sen",   "lwup",  "evap", "swnet", "albedo"};
-
-std::vector<std::vector<double>*> flux_arrays(ThermoStage::ElementFluxes& f) {
-  return {&f.melth, &f.meltw, &f.salt, &f.swpen, &f.lat,
-          &f.sen,   &f.lwup,  &f.evap, &f.swnet, &f.albedo};
-}
 
 /// The last step's mass budget, in a fixed order.
 std::vector<double*> budget_terms(StepBudget& b) {
@@ -390,9 +383,17 @@ void Model::save_state(StateBundle& s) const {
   ThermoStage::State t = thermo_->state();
   s.reals["thermo.sst"] = t.sst;
   s.reals["thermo.frazil"] = t.frazil;
-  const auto fl = flux_arrays(t.fluxes);
-  for (std::size_t k = 0; k < fl.size(); ++k)
-    s.reals[std::string("thermo.flux.") + kFluxNames[k]] = *fl[k];
+  // The last step's export totals (per element and for removed elements per cell) and the
+  // totals still waiting for ice in their cell.
+  for (std::size_t k = 0; k < t.totals.element.size(); ++k) {
+    const std::string name = ThermoStage::kExportTotalNames[k];
+    s.reals["thermo.export." + name] = t.totals.element[k];
+    s.reals["thermo.export_removed." + name] = t.totals.removed[k];
+  }
+  for (std::size_t k = 0; k < pending_flux_.size(); ++k) {
+    s.reals["model.pending_flux." + std::to_string(k)] = pending_flux_[k];
+  }
+  s.reals["model.last_dt"] = {last_dt_};
   std::vector<double> budget;
   for (double* v : budget_terms(t.budget)) budget.push_back(*v);
   s.reals["thermo.budget"] = budget;
@@ -556,10 +557,20 @@ void Model::restore_state(const StateBundle& s) {
   ts.sst = r.reals("thermo.sst", nc);
   ts.frazil = r.reals("thermo.frazil", nc);
   {
-    const auto fl = flux_arrays(ts.fluxes);
-    for (std::size_t k = 0; k < fl.size(); ++k) {
-      *fl[k] = r.reals(std::string("thermo.flux.") + kFluxNames[k]);
+    if (r.has_reals(std::string("thermo.export.") + ThermoStage::kExportTotalNames[0])) {
+      ts.totals.element.resize(ThermoStage::kExportTotals);
+      ts.totals.removed.resize(ThermoStage::kExportTotals);
+      for (std::size_t k = 0; k < ThermoStage::kExportTotals; ++k) {
+        const std::string name = ThermoStage::kExportTotalNames[k];
+        ts.totals.element[k] = r.reals("thermo.export." + name);
+        ts.totals.removed[k] = r.reals("thermo.export_removed." + name, nc);
+      }
     }
+    pending_flux_.clear();
+    for (std::size_t k = 0; r.has_reals("model.pending_flux." + std::to_string(k)); ++k) {
+      pending_flux_.push_back(r.reals("model.pending_flux." + std::to_string(k), nc));
+    }
+    last_dt_ = r.real("model.last_dt");
     const auto terms = budget_terms(ts.budget);
     const auto& bv = r.reals("thermo.budget", terms.size());
     for (std::size_t k = 0; k < terms.size(); ++k) *terms[k] = bv[k];

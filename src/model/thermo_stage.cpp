@@ -236,28 +236,7 @@ bool ThermoStage::step(const ThermoInputs& in, const RemapWeights& w, const Grid
   const thermo::ThermoTotals tot = kernel_->step_columns(in.dt, cols, f, &per, remove);
   budget_.terms.add_columns(tot.sum);
 
-  // Element fluxes per unit ice area (W m-2, kg m-2 s-1) for the export.
   const std::size_t n = e.size();
-  auto per_area = [&](std::vector<double>& out, auto value) {
-    out.assign(n, 0.0);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!e.is_fixed(i) && e.ice_area[i] > 0) out[i] = value(per[i]) / (e.ice_area[i] * in.dt);
-    }
-  };
-  per_area(fluxes_.melth, [](const ColumnBudget& b) { return b.heat_to_ocean - b.sw_penetrating; });
-  per_area(fluxes_.swpen, [](const ColumnBudget& b) { return b.sw_penetrating; });
-  per_area(fluxes_.meltw, [](const ColumnBudget& b) { return b.freshwater_to_ocean; });
-  per_area(fluxes_.salt, [](const ColumnBudget& b) { return b.salt_to_ocean; });
-  per_area(fluxes_.lat, [](const ColumnBudget& b) { return b.heat_latent; });
-  per_area(fluxes_.sen, [](const ColumnBudget& b) { return b.heat_sensible; });
-  per_area(fluxes_.lwup, [](const ColumnBudget& b) { return b.lw_up; });
-  per_area(fluxes_.evap, [](const ColumnBudget& b) {
-    return -(b.sublimation_ice + b.sublimation_snow - b.condensation_snow - b.condensation_ice);
-  });
-  per_area(fluxes_.swnet, [](const ColumnBudget& b) { return b.sw_absorbed + b.sw_penetrating; });
-  fluxes_.albedo.assign(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) fluxes_.albedo[i] = per[i].albedo;
-
   // Heat the ice hands the ocean, per cell (J).
   std::vector<double> heat_e(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) heat_e[i] = per[i].heat_to_ocean;
@@ -306,17 +285,6 @@ bool ThermoStage::step(const ThermoInputs& in, const RemapWeights& w, const Grid
     for (std::size_t c = 0; c < nc; ++c) removal_heat_c_[c] = removal_c[c];
     e.compact(keep);
     compact_totals(keep);
-    auto compact_vec = [&keep](std::vector<double>& v) {
-      std::size_t k = 0;
-      for (std::size_t i = 0; i < v.size(); ++i) {
-        if (keep[i]) v[k++] = v[i];
-      }
-      v.resize(k);
-    };
-    for (auto* v : {&fluxes_.melth, &fluxes_.meltw, &fluxes_.salt, &fluxes_.swpen, &fluxes_.lat,
-                    &fluxes_.sen, &fluxes_.lwup, &fluxes_.evap, &fluxes_.swnet, &fluxes_.albedo}) {
-      compact_vec(*v);
-    }
     changed = true;
   }
 

@@ -63,13 +63,6 @@ class ThermoStage {
   /// Mixed-layer temperature per cell (K) of the slab ocean or the fixed/imported SST.
   const std::vector<double>& sst() const { return sst_; }
   const std::vector<double>& frazil_volume() const { return frazil_; }
-  /// Per-element fluxes of the last step, per unit ice area (for the Export stage):
-  /// heat, fresh water and salt to the ocean, penetrating shortwave, and the atmospheric
-  /// terms; each a vector over elements.
-  struct ElementFluxes {
-    std::vector<double> melth, meltw, salt, swpen, lat, sen, lwup, evap, swnet, albedo;
-  };
-  const ElementFluxes& element_fluxes() const { return fluxes_; }
 
   /// What the ice gave the ocean and the atmosphere over the last step (J or kg), for the
   /// Export stage: per element (extensive, in the store's current order: the Model permutes
@@ -89,18 +82,16 @@ class ThermoStage {
   void permute_elements(const std::vector<std::size_t>& perm);
 
   /// The state a later step depends on (slab SST and frazil per cell) and the last step's
-  /// element fluxes (read by the Export stage), for an exact restart.
+  /// export totals (read by the Export stage), for an exact restart.
   struct State {
     std::vector<double> sst, frazil;
-    ElementFluxes fluxes;
     StepBudget budget;
     ExportTotals totals;
   };
-  State state() const { return {sst_, frazil_, fluxes_, budget_, totals_}; }
+  State state() const { return {sst_, frazil_, budget_, totals_}; }
   void restore(State s) {
     sst_ = std::move(s.sst);
     frazil_ = std::move(s.frazil);
-    fluxes_ = std::move(s.fluxes);
     budget_ = s.budget;
     totals_ = std::move(s.totals);
   }
@@ -142,7 +133,6 @@ class ThermoStage {
   // per element forcing for the kernel
   std::vector<double> sw_e_, lw_e_, ta_e_, qa_e_, wind_e_, rho_e_, snow_e_, rain_e_, tw_e_,
       sw_water_e_, stress_e_, qocn_e_, sens_e_, lat_e_;
-  ElementFluxes fluxes_;
   ExportTotals totals_;
   StepBudget budget_;
 };

@@ -221,23 +221,15 @@ TEST_P(ThinIceStrongWind, SingleElementDriftsAtTheAnalyticSpeed) {
               max_substep, std::hypot(vx, vy) / speed, err, 1e-3 * std::hypot(dx, dy));
 }
 
-// Measured position errors: 8e-7 (10 s), 6e-4 (60 s), 2.4e-2 (300 s); 0.10 (600 s) and
-// 0.43 (1200 s) in the disabled cases below.
-INSTANTIATE_TEST_SUITE_P(SubstepsUpTo5Minutes, ThinIceStrongWind,
-                         ::testing::Values(ThinIceCase{10.0, 1e-5}, ThinIceCase{60.0, 1e-3},
-                                           ThinIceCase{300.0, 3e-2}));
-
-// Known defect (kept disabled until src/forcing's half kick is fixed; then each of these
-// should hold the steady drift and 1 % in position): from rest, the Newton-linearised drag
-// of the first half kick has zero slope (D = rho_w C_w A |u_w - v0| = 0 at v0 = u_w), so
-// the first half kick is undamped: v = tau_a dt / (2 rho h) = 49 m/s for dt = 1800 s. The
-// drag brings it back within the coupling step, so the max_speed guard (checked at the end
-// of the coupling step) does not see it, but the element has jumped ~110 km (position
-// error 0.10 at 600 s, 0.43 at 1200 s, 0.97 at 1800 s). At 3600 s the jump takes it off
-// the grid and the remap stops (docs/results/stability.md).
-INSTANTIATE_TEST_SUITE_P(DISABLED_SubstepsFrom10Minutes, ThinIceStrongWind,
-                         ::testing::Values(ThinIceCase{600.0, 1e-2}, ThinIceCase{1200.0, 1e-2},
-                                           ThinIceCase{1800.0, 1e-2}, ThinIceCase{3600.0, 1e-2}));
+// Sub-steps from 10 s to the whole one-hour coupling step. The half kick solves the implicit
+// drag by Newton iterations, so the first kick from rest is damped like any other and the
+// drift stays on the analytic path (measured position error ~2e-5 of 115 km at every
+// sub-step; a single linearisation about v = u_w, which sees no drag from rest, gave 0.10 at
+// 600 s and 0.97 at 1800 s).
+INSTANTIATE_TEST_SUITE_P(Substeps, ThinIceStrongWind,
+                         ::testing::Values(ThinIceCase{10.0, 1e-4}, ThinIceCase{60.0, 1e-4},
+                                           ThinIceCase{300.0, 1e-4}, ThinIceCase{600.0, 1e-4},
+                                           ThinIceCase{1800.0, 1e-4}, ThinIceCase{3600.0, 1e-4}));
 
 TEST(ThinIceStrongWind, TouchingPackDriftsAsOne) {
   // A periodic hexagonal pack of touching 0.05 m discs with hooke contacts: every element
@@ -337,7 +329,9 @@ TEST(OverlappingStart, GuardStopsWithElementPositionAndTime) {
         std::regex(
             R"(t = ([-0-9.e+]+) s: element id ([0-9]+) at \(x, y\) = \(([-0-9.e+]+), ([-0-9.e+]+)\))")))
         << msg;
-    EXPECT_DOUBLE_EQ(std::stod(mt[1]), 3600.0);
+    // The guard runs every sub-step: it stops within the first coupling step.
+    EXPECT_GT(std::stod(mt[1]), 0.0);
+    EXPECT_LE(std::stod(mt[1]), 3600.0);
     const std::int64_t id = std::stoll(mt[2]);
     EXPECT_TRUE(id == id0 || id == id1) << msg;
     EXPECT_TRUE(std::isfinite(std::stod(mt[3])) && std::isfinite(std::stod(mt[4]))) << msg;

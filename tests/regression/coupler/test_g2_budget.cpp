@@ -11,7 +11,7 @@
 // The test needs |W_ocean - W_ice| <= 1e-12 (mass_before + sum of |terms|).
 //
 // Heat into the ocean over a step, from the exports: H_ocean = sum_c Si_ifrac_c (Fioi_melth_c
-// + Fioi_swpen_c) A_c dt (J); from the ice's bookings (ThermoStage::element_fluxes, per unit
+// + Fioi_swpen_c) A_c dt (J); from the ice's bookings (ThermoStage::export_totals, per
 // ice area of each element): H_ice = sum_e (melth_e + swpen_e) A_e dt. The test needs
 // |H_ocean - H_ice| <= 1e-12 sum_e |melth_e + swpen_e| A_e dt.
 #include <gtest/gtest.h>
