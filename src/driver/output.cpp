@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <unordered_map>
 
 #include "bonds/hopkins_contact.hpp"
 #include "core/config.hpp"
@@ -13,6 +15,10 @@
 namespace floes {
 
 struct OutputSchedule::Impl {
+  // Full bond breaks, one CSV line each, written under a temporary name until finish().
+  std::string breaks_path;
+  std::ofstream breaks;
+  std::vector<int> bond_count;
   std::unique_ptr<HistoryWriter> history;
   std::unique_ptr<ElementSnapshotWriter> snapshots;
   SimipElementInputs stresses;
@@ -32,7 +38,45 @@ OutputSchedule::OutputSchedule(const Config& cfg, const Model& model, const std:
   sp.path = (std::filesystem::path(out_dir) / std::filesystem::path(sp.path).filename()).string();
   sp.meta.title = hp.meta.title;
   if (snapshots) impl_->snapshots = std::make_unique<ElementSnapshotWriter>(sp);
+  if (model.hopkins()) {
+    impl_->breaks_path = (std::filesystem::path(out_dir) / "floes_bond_breaks.csv").string();
+    impl_->breaks.open(impl_->breaks_path + ".tmp");
+    if (!impl_->breaks) {
+      throw Error(impl_->breaks_path + ".tmp: cannot write the bond-break file (check io.output_dir)");
+    }
+    impl_->breaks << "# floes bond breaks: time (s since run.start), place of the failing end "
+                     "(m), mode, global ids of the two elements\n"
+                     "time,x,y,mode,id_i,id_j\n";
+    impl_->breaks.precision(17);
+  }
 }
+
+namespace {
+const char* mode_name(BondFailureMode m) {
+  switch (m) {
+    case BondFailureMode::Tension: return "tension";
+    case BondFailureMode::Compression: return "compression";
+    case BondFailureMode::Shear: return "shear";
+    default: return "none";
+  }
+}
+
+// Intact bonds per element, by global id (local indices may be stale after thermodynamics).
+void count_bonds(const HopkinsContact& h, const ElementStore& e, std::vector<int>& count) {
+  std::unordered_map<std::int64_t, std::size_t> index;
+  index.reserve(e.size());
+  for (std::size_t i = 0; i < e.size(); ++i) index[e.id[i]] = i;
+  count.assign(e.size(), 0);
+  const BondTable& b = h.bonds();
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    if (!b.intact[k]) continue;
+    for (std::int64_t id : {b.id_i[k], b.id_j[k]}) {
+      auto it = index.find(id);
+      if (it != index.end()) ++count[it->second];
+    }
+  }
+}
+}  // namespace
 
 OutputSchedule::~OutputSchedule() = default;
 
@@ -40,7 +84,14 @@ void OutputSchedule::begin(const Model& model) {
   if (impl_->snapshots) impl_->snapshots->write(model.time(), model.elements(), nullptr);
 }
 
-void OutputSchedule::after_step(const Model& model, double dt) {
+void OutputSchedule::after_step(Model& model, double dt) {
+  if (HopkinsContact* h = model.hopkins(); h && impl_->breaks.is_open()) {
+    for (const BondBreakEvent& ev : h->bonds().take_events()) {
+      if (!ev.full) continue;  // partial failures only move an end of the intact span
+      impl_->breaks << ev.time << "," << ev.x << "," << ev.y << "," << mode_name(ev.mode) << ","
+                    << ev.id_i << "," << ev.id_j << "\n";
+    }
+  }
   if (impl_->history) {
     SimipElementInputs& st = impl_->stresses;
     st.tau_air_x = model.air_stress_x();
@@ -65,7 +116,14 @@ void OutputSchedule::after_step(const Model& model, double dt) {
     impl_->history->add_step(compute_simip_fields(model.grid(), model.elements(),
                                                   model.remap_weights(), model.time(), dt, &st));
   }
-  if (impl_->snapshots) impl_->snapshots->maybe_write(model.time(), model.elements(), nullptr);
+  if (impl_->snapshots && impl_->snapshots->due(model.time())) {
+    const std::vector<int>* counts = nullptr;
+    if (const HopkinsContact* h = model.hopkins()) {
+      count_bonds(*h, model.elements(), impl_->bond_count);
+      counts = &impl_->bond_count;
+    }
+    impl_->snapshots->maybe_write(model.time(), model.elements(), counts);
+  }
 }
 
 void OutputSchedule::finish(const Model&, bool write_partial) {
@@ -76,6 +134,11 @@ void OutputSchedule::finish(const Model&, bool write_partial) {
   if (impl_->snapshots) {
     impl_->snapshots->finalize();
     files_.push_back(impl_->snapshots->path());
+  }
+  if (impl_->breaks.is_open()) {
+    impl_->breaks.close();
+    std::filesystem::rename(impl_->breaks_path + ".tmp", impl_->breaks_path);
+    files_.push_back(impl_->breaks_path);
   }
 }
 

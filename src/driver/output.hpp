@@ -23,7 +23,8 @@ class OutputSchedule {
   ~OutputSchedule();
   void begin(const Model& model);
   /// After each coupling step of length dt (s).
-  void after_step(const Model& model, double dt);
+  /// Non-const: drains the bond-failure events of the step into the break file.
+  void after_step(Model& model, double dt);
   /// Close and publish all files (renamed from their temporary names). write_partial = false
   /// (the run stops for a restart): the history's partial interval is left to the next run.
   void finish(const Model& model, bool write_partial = true);

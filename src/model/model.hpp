@@ -84,6 +84,7 @@ class Model {
   const ThermoStage& thermo() const { return *thermo_; }
   /// The hopkins contact (bonds, failure events, ridged area), or nullptr for other models.
   const class HopkinsContact* hopkins() const { return hopkins_; }
+  class HopkinsContact* hopkins() { return hopkins_; }
   /// The lab-scene walls with their current positions and last reactions.
   const std::vector<Wall>& walls() const { return walls_; }
 

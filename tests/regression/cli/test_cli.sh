@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Usage: test_cli.sh FLOES_EXECUTABLE. Each case checks the exit code and the message.
+# Usage: test_cli.sh FLOES_EXECUTABLE SOURCE_DIR. Each case checks the exit code and the message.
 set -u
 floes="$1"
+src="${2:-}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 passed=0
@@ -69,6 +70,20 @@ expect_ok describe "dynamics.cfl  (double)" describe
 expect_ok version "floes " --version
 "$floes" default-scene > "$work/default.yaml"
 expect_ok default_valid "valid" validate "$work/default.yaml"
+
+# A bonded pair pulled apart: the tension break is written to the bond-break file, with the
+# two element ids, and the file is complete (no temporary name left).
+if [[ -n "$src" ]]; then
+  "$floes" run "$src/configs/bonded_pair.yaml" --out "$work/bp" --quiet
+  if grep -q "^0\.[0-9]*,[0-9.e+]*,[0-9.e+]*,tension,0,1$" "$work/bp/floes_bond_breaks.csv" 2>/dev/null &&
+     [[ ! -e "$work/bp/floes_bond_breaks.csv.tmp" ]]; then
+    passed=$((passed + 1))
+  else
+    echo "FAIL bond_breaks: no tension break of bond 0-1 in $work/bp/floes_bond_breaks.csv"
+    cat "$work/bp/floes_bond_breaks.csv" 2>/dev/null
+    failed=$((failed + 1))
+  fi
+fi
 
 echo "cli: $passed passed, $failed failed"
 [[ $failed -eq 0 ]]
