@@ -117,7 +117,7 @@ void ThermoStage::element_forcing(const ThermoInputs& in, const RemapWeights& w,
     snow_e_ = w.to_elements_per_ice_area(imp[import_index("Faxa_snow")]);
     rain_e_ = w.to_elements_per_ice_area(imp[import_index("Faxa_rain")]);
     tw_e_ = w.to_elements_per_ice_area(imp[import_index("So_t")]);
-    sw_water_e_ = w.to_elements_per_ice_area(imp[import_index("So_s")]);
+    sal_e_ = w.to_elements_per_ice_area(imp[import_index("So_s")]);
     qocn_e_ = w.to_elements_per_ice_area(imp[import_index("Fioo_q")]);
   } else {
     if (atmosphere_ == "semtner_fletcher") {
@@ -143,7 +143,7 @@ void ThermoStage::element_forcing(const ThermoInputs& in, const RemapWeights& w,
     fill(rho_e_, constants::kRhoAir);
     fill(rain_e_, rain_rate_);
     tw_e_ = w.to_elements_per_ice_area(sst_);
-    fill(sw_water_e_, sss_);
+    fill(sal_e_, sss_);
     fill(qocn_e_, ocean_flux_);
   }
   // Wind speed from the air stress |τ_a| = ρ_a C_a |u_a|² (C_a = 1.2e-3), and |τ_w| from the
@@ -226,7 +226,7 @@ bool ThermoStage::step(const ThermoInputs& in, const RemapWeights& w, const Grid
   f.snowfall = snow_e_;
   f.rain = rain_e_;
   f.t_water = tw_e_;
-  f.s_water = sw_water_e_;
+  f.s_water = sal_e_;
   f.ocean_stress = stress_e_;
   f.ocean_heat_flux = qocn_e_;
   f.sensible = sens_e_;
@@ -304,7 +304,7 @@ bool ThermoStage::step(const ThermoInputs& in, const RemapWeights& w, const Grid
     thermo::SlabOceanCells cells{sst_, frazil_, area, open, sal, q, heat_in, {}};
     const thermo::SlabOceanTotals st = thermo::slab_ocean_step(slab_params_, cells, in.dt);
     budget_.terms.add_frazil(st);
-    if (create_from_frazil(e, ice)) changed = true;
+    if (create_from_frazil(e)) changed = true;
   }
 
   double frazil_mass_after = 0;
@@ -372,7 +372,7 @@ void ThermoStage::permute_elements(const std::vector<std::size_t>& perm) {
   }
 }
 
-bool ThermoStage::create_from_frazil(ElementStore& e, const GridIceState& ice) {
+bool ThermoStage::create_from_frazil(ElementStore& e) {
   const double area = constants::kPi * new_radius_ * new_radius_ / new_eta_;
   const double volume = area * options_.h_min_new;
   const std::vector<std::size_t> ready = thermo::cells_ready_for_new_element(frazil_, volume);
@@ -412,7 +412,6 @@ bool ThermoStage::create_from_frazil(ElementStore& e, const GridIceState& ice) {
       placed = created = true;
     }
   }
-  (void)ice;
   return created;
 }
 

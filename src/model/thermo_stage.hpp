@@ -103,7 +103,7 @@ class ThermoStage {
  private:
   void element_forcing(const ThermoInputs& in, const RemapWeights& w, const ElementStore& e);
   void atmosphere_on_cells(const ThermoInputs& in, std::vector<thermo::OpenWaterForcing>& f) const;
-  bool create_from_frazil(ElementStore& e, const GridIceState& ice);
+  bool create_from_frazil(ElementStore& e);
   void book_cell_totals(const RemapWeights& w, const ElementStore& e,
                         const std::vector<thermo::ColumnBudget>& per,
                         const std::vector<thermo::LateralMeltBooking>& lat,
@@ -126,13 +126,12 @@ class ThermoStage {
   double sw_ = 0, lw_ = 0, t_air_ = 0, q_air_ = 0, snow_rate_ = 0, rain_rate_ = 0;
   double ocean_flux_ = 0, sss_ = 34.0;
   double new_radius_ = 0, new_eta_ = 0.9069;
-  bool rho_from_imports_ = false;
 
   // per cell
   std::vector<double> sst_, frazil_, removal_heat_c_;
   // per element forcing for the kernel
   std::vector<double> sw_e_, lw_e_, ta_e_, qa_e_, wind_e_, rho_e_, snow_e_, rain_e_, tw_e_,
-      sw_water_e_, stress_e_, qocn_e_, sens_e_, lat_e_;
+      sal_e_, stress_e_, qocn_e_, sens_e_, lat_e_;
   ExportTotals totals_;
   StepBudget budget_;
 };
