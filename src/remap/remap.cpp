@@ -123,11 +123,11 @@ void RemapWeights::build(const Grid& grid, const ElementStore& st, const RemapPa
       std::sort(local.begin(), local.end(),
                 [](const Entry& p, const Entry& q) { return p.c < q.c; });
       std::size_t m = 0;
-      for (std::size_t k = 0; k < local.size(); ++k) {
-        if (m > 0 && local[m - 1].c == local[k].c)
-          local[m - 1].a += local[k].a;
+      for (std::size_t q = 0; q < local.size(); ++q) {
+        if (m > 0 && local[m - 1].c == local[q].c)
+          local[m - 1].a += local[q].a;
         else
-          local[m++] = local[k];
+          local[m++] = local[q];
       }
       local.resize(m);
     }

@@ -100,7 +100,9 @@ std::map<std::string, std::vector<std::vector<double>>> history(const std::strin
       per *= len;
     }
     std::vector<double> all(nt * per);
-    if (!all.empty()) EXPECT_EQ(nc_get_var_double(ncid, v, all.data()), NC_NOERR) << name;
+    if (!all.empty()) {
+      EXPECT_EQ(nc_get_var_double(ncid, v, all.data()), NC_NOERR) << name;
+    }
     auto& recs = out[name];
     for (size_t t = 0; t < nt; ++t)
       recs.emplace_back(all.begin() + t * per, all.begin() + (t + 1) * per);
