@@ -517,7 +517,7 @@ void Model::advance(double dt_couple) {
   stages_.clear();
   stages_.push_back(Stage::Import);  // driver/coupler fields are already set on the grid
   stages_.push_back(Stage::SampleForcing);
-  if (dynamics_on_) sample_forcing();
+  sample_forcing();  // also without dynamics: the air stress gives thermodynamics its wind
   stages_.push_back(Stage::Thermodynamics);
   if (thermo_->enabled() && !elements_.empty()) {
     ThermoInputs in;
