@@ -166,8 +166,12 @@ void HopkinsContact::update_trig(const ElementStore& e) const {
   cos_.resize(n);
   sin_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    cos_[k] = std::cos(e.theta[k]);
-    sin_[k] = std::sin(e.theta[k]);
+    // One sincos instead of sin and cos: the angles are rotated into the body frames of
+    // every bond end each sub-step (about 10 % of the bonded step with two calls).
+    double sn, cs;
+    ::sincos(e.theta[k], &sn, &cs);
+    cos_[k] = cs;
+    sin_[k] = sn;
   }
 }
 
