@@ -75,6 +75,15 @@ void Model::declare_config(Schema& s) {
   s.add_double("contact.hooke.mu", 0.5, "1", 0.0, {}, "Coulomb friction coefficient");
 }
 
+const Schema& Model::schema() {
+  static const Schema s = [] {
+    Schema declared;
+    declare_config(declared);
+    return declared;
+  }();
+  return s;
+}
+
 Model::~Model() = default;
 
 Model::Model(const Config& cfg) : grid_(Grid::from_config(cfg)) {

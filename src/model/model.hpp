@@ -42,6 +42,8 @@ class Model {
  public:
   /// Declare every key the model and its components read.
   static void declare_config(Schema& schema);
+  /// The model's keys, declared once (for tests, tools and hosts that read scene YAML).
+  static const Schema& schema();
   /// Build grid, elements, contacts, forcing and thermodynamics from a validated config.
   /// Incompatible choices fail here, before step 1, with the key path in the message.
   explicit Model(const Config& config);

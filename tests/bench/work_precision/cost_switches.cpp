@@ -30,12 +30,7 @@ using namespace floes;
 namespace {
 
 Config make_config(const std::string& yaml) {
-  static Schema schema = [] {
-    Schema s;
-    Model::declare_config(s);
-    return s;
-  }();
-  return Config::from_yaml(schema, yaml, "cost_switches.yaml");
+  return Config::from_yaml(Model::schema(), yaml, "cost_switches.yaml");
 }
 
 double median(std::vector<double> v) {

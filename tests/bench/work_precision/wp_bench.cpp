@@ -48,12 +48,7 @@ constexpr double kRhoWCw = 1026.0 * 5.5e-3;
 constexpr double kPi = 3.14159265358979323846;
 
 Config make_config(const std::string& yaml) {
-  static Schema schema = [] {
-    Schema s;
-    Model::declare_config(s);
-    return s;
-  }();
-  return Config::from_yaml(schema, yaml, "wp_bench.yaml");
+  return Config::from_yaml(Model::schema(), yaml, "wp_bench.yaml");
 }
 
 std::string write_file(const std::string& name, const std::string& text) {

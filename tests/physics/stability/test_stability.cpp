@@ -40,12 +40,7 @@ std::string temp_file(const std::string& name, const std::string& text) {
 }
 
 Config make_config(const std::string& yaml) {
-  static Schema schema = [] {
-    Schema s;
-    Model::declare_config(s);
-    return s;
-  }();
-  return Config::from_yaml(schema, yaml, "stability.yaml");
+  return Config::from_yaml(Model::schema(), yaml, "stability.yaml");
 }
 
 // Free-drift steady state (PHYSICS §3) for air stress tau (N m-2) and rho h f (kg m-2 s-1):

@@ -23,12 +23,7 @@ std::string temp_file(const std::string& name, const std::string& text) {
 }
 
 Config make_config(const std::string& yaml) {
-  static Schema schema = [] {
-    Schema s;
-    Model::declare_config(s);
-    return s;
-  }();
-  return Config::from_yaml(schema, yaml, "test.yaml");
+  return Config::from_yaml(Model::schema(), yaml, "test.yaml");
 }
 
 // A 200 km box without land holding the elements of an element file; no thermodynamics
