@@ -19,17 +19,7 @@ void virial(const HopkinsContact& c, const ElementStore& e, const Domain& dom, d
     const std::uint32_t i = b.i[k], j = b.j[k];
     const double ci = std::cos(e.theta[i]), si = std::sin(e.theta[i]);
     const double cj = std::cos(e.theta[j]), sj = std::sin(e.theta[j]);
-    BondWorld w;
-    w.a1x = ci * b.p1ix[k] - si * b.p1iy[k];
-    w.a1y = si * b.p1ix[k] + ci * b.p1iy[k];
-    w.a2x = ci * b.p2ix[k] - si * b.p2iy[k];
-    w.a2y = si * b.p2ix[k] + ci * b.p2iy[k];
-    w.c1x = cj * b.p1jx[k] - sj * b.p1jy[k];
-    w.c1y = sj * b.p1jx[k] + cj * b.p1jy[k];
-    w.c2x = cj * b.p2jx[k] - sj * b.p2jy[k];
-    w.c2y = sj * b.p2jx[k] + cj * b.p2jy[k];
-    w.dx = dom.wrap_dx(e.x[j] - e.x[i]);
-    w.dy = dom.wrap_dy(e.y[j] - e.y[i]);
+    const BondWorld w = HopkinsContact::bond_world(b, k, e, dom, ci, si, cj, sj);
     const BondStiffness ks = c.stiffness(k);
     const BondForce f = bond_force(w, bond_frame(w, ks), b.width[k], b.chi1[k], b.chi2[k]);
     sxx += w.dx * f.fx;

@@ -175,18 +175,19 @@ void HopkinsContact::update_trig(const ElementStore& e) const {
   }
 }
 
-BondWorld HopkinsContact::world(const ElementStore& e, const Domain& domain, std::size_t b) const {
-  const std::uint32_t i = bonds_.i[b], j = bonds_.j[b];
-  const double ci = cos_[i], si = sin_[i], cj = cos_[j], sj = sin_[j];
+BondWorld HopkinsContact::bond_world(const BondTable& t, std::size_t b, const ElementStore& e,
+                                     const Domain& domain, double ci, double si, double cj,
+                                     double sj) {
+  const std::uint32_t i = t.i[b], j = t.j[b];
   BondWorld w;
-  w.a1x = ci * bonds_.p1ix[b] - si * bonds_.p1iy[b];
-  w.a1y = si * bonds_.p1ix[b] + ci * bonds_.p1iy[b];
-  w.a2x = ci * bonds_.p2ix[b] - si * bonds_.p2iy[b];
-  w.a2y = si * bonds_.p2ix[b] + ci * bonds_.p2iy[b];
-  w.c1x = cj * bonds_.p1jx[b] - sj * bonds_.p1jy[b];
-  w.c1y = sj * bonds_.p1jx[b] + cj * bonds_.p1jy[b];
-  w.c2x = cj * bonds_.p2jx[b] - sj * bonds_.p2jy[b];
-  w.c2y = sj * bonds_.p2jx[b] + cj * bonds_.p2jy[b];
+  w.a1x = ci * t.p1ix[b] - si * t.p1iy[b];
+  w.a1y = si * t.p1ix[b] + ci * t.p1iy[b];
+  w.a2x = ci * t.p2ix[b] - si * t.p2iy[b];
+  w.a2y = si * t.p2ix[b] + ci * t.p2iy[b];
+  w.c1x = cj * t.p1jx[b] - sj * t.p1jy[b];
+  w.c1y = sj * t.p1jx[b] + cj * t.p1jy[b];
+  w.c2x = cj * t.p2jx[b] - sj * t.p2jy[b];
+  w.c2y = sj * t.p2jx[b] + cj * t.p2jy[b];
   w.dx = domain.wrap_dx(e.x[j] - e.x[i]);
   w.dy = domain.wrap_dy(e.y[j] - e.y[i]);
   return w;

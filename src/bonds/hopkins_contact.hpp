@@ -75,6 +75,10 @@ class HopkinsContact final : public ContactModel {
   std::size_t create_bonds_by_gap(const ElementStore& e, const Domain& domain) {
     return bonds_.create_by_gap(e, domain, 0.0, 1.0, p_.bond_gap);
   }
+  /// World-frame end points of bond b (rotations cos/sin of the two elements' angles) and
+  /// the nearest-image centre separation x_j − x_i.
+  static BondWorld bond_world(const BondTable& t, std::size_t b, const ElementStore& e,
+                              const Domain& domain, double ci, double si, double cj, double sj);
   BondTable& bonds() { return bonds_; }
   const BondTable& bonds() const { return bonds_; }
   const HopkinsParams& params() const { return p_; }
@@ -131,7 +135,10 @@ class HopkinsContact final : public ContactModel {
  private:
   void refresh_bond_constants(const ElementStore& e);
   void update_trig(const ElementStore& e) const;
-  BondWorld world(const ElementStore& e, const Domain& domain, std::size_t b) const;
+  BondWorld world(const ElementStore& e, const Domain& domain, std::size_t b) const {
+    return bond_world(bonds_, b, e, domain, cos_[bonds_.i[b]], sin_[bonds_.i[b]],
+                      cos_[bonds_.j[b]], sin_[bonds_.j[b]]);
+  }
   /// Branch-free pass over all bonds: force, torques and a failure flag per bond.
   void bond_pass(const ElementStore& e, const Domain& domain);
   /// One bond by the reference path: failure check (partial/full, recorded), then force.
