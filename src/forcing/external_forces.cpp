@@ -48,12 +48,14 @@ void half_kick_impl(const OceanDragParams& ocean, const KickArrays& k, double ta
     const double by = mt * vy0 + (k.fy[i] + k.fy_ext[i]);
     const double mob = k.mobile[i];
     double vx = vx0, vy = vy0;  // linearisation point
+    double du = 0.0, dv = 0.0, s = 0.0;  // Δ = u_w − v and |Δ| at the last linearisation
     for (int it = 0; it < kMaxNewton; ++it) {
       double rx = bx, ry = by;
       double m00 = mt, m01 = 0.0, m10 = 0.0, m11 = mt;
       if constexpr (kDrag) {
-        const double du = k.uw[i] - vx, dv = k.vw[i] - vy;
-        const double s = std::sqrt(du * du + dv * dv);
+        du = k.uw[i] - vx;
+        dv = k.vw[i] - vy;
+        s = std::sqrt(du * du + dv * dv);
         const double dc = rho_c * k.area[i];
         const double inv_s = s > 0.0 ? 1.0 / s : 0.0;
         // D_c R P with P = s I + Δ Δᵀ / s.
@@ -80,11 +82,22 @@ void half_kick_impl(const OceanDragParams& ocean, const KickArrays& k, double ta
       const double change = std::fabs(nx - vx) + std::fabs(ny - vy);
       vx = nx;
       vy = ny;
-      if (!(change > 1e-13 * (std::fabs(vx) + std::fabs(vy)) + 1e-300)) break;
+      // Newton converges quadratically: once a step changes v by < 1e-10 of itself, the
+      // remaining error is at round-off.
+      if (!(change > 1e-10 * (std::fabs(vx) + std::fabs(vy)) + 1e-300)) break;
     }
     k.vx[i] = vx;
     k.vy[i] = vy;
     k.omega[i] = mob * (k.omega[i] + tau * k.torque[i] / k.inertia[i]);
+    if constexpr (kDrag) {
+      // The last linearisation point is the new velocity to the Newton tolerance, so its Δ
+      // gives the stress without another square root.
+      if (k.stress_x) {
+        const double ws = k.stress_weight * rho_c * s;
+        k.stress_x[i] += ws * (cw * du - sw * dv);
+        k.stress_y[i] += ws * (sw * du + cw * dv);
+      }
+    }
   }
 }
 

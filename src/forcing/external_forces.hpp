@@ -56,6 +56,11 @@ struct KickArrays {
   double* vx = nullptr;
   double* vy = nullptr;
   double* omega = nullptr;
+  // Optional (drag kicks): add stress_weight × the ocean stress on the ice at the new
+  // velocity, τ_w (N m-2), to stress_x/stress_y — the time mean over sub-steps for the export.
+  double* stress_x = nullptr;
+  double* stress_y = nullptr;
+  double stress_weight = 0.0;
 };
 
 /// Which implicit terms are active; chosen once at initialization (STYLE rule 2).

@@ -121,7 +121,7 @@ double drift(ElementStore& e, const Domain& d, double dt) {
     y[k] += dt * v;
     th[k] += dt * m * om[k];
     const double s2 = u * u + v * v;
-    v2max = s2 > v2max ? s2 : v2max;
+    v2max = (s2 > v2max || s2 != s2) ? s2 : v2max;  // a NaN speed stays NaN: callers see it
   }
   return dt * std::sqrt(v2max);
 }

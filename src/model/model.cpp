@@ -336,16 +336,6 @@ const std::vector<double>& Model::export_field(const std::string& name) const {
   return exports_[field_index(export_field_info(), name, "export")];
 }
 
-void Model::accumulate_ocean_stress(double weight) {
-  const std::size_t n = elements_.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    double tx, ty;
-    ocean_stress(ocean_, uw_[i], vw_[i], elements_.vx[i], elements_.vy[i], tx, ty);
-    tau_ocean_x_[i] += weight * tx;
-    tau_ocean_y_[i] += weight * ty;
-  }
-}
-
 void Model::remap_and_export() {
   RemapParams rp;
   rp.periodic_x = domain_.periodic_x;
@@ -501,15 +491,21 @@ void Model::run_dynamics(double dt_couple) {
     half_kick(kick_kind_, ocean_, kick_arrays(), 0.5 * dt);
     const double moved = drift(elements_, domain_, dt);
     if (!walls_.empty()) move_walls(walls_, dt);
-    // Instability guard inside the step: drift returns dt · max |v| (NaN fails the test too).
+    // Instability guard inside the step: drift returns dt · max |v| (a NaN speed makes it
+    // NaN, which fails the test too).
     if (!(moved <= dt * max_speed_)) check_state(time_ + (s + 1) * dt);
     if (neighbors_ && (needs_rebuild_ || neighbors_->needs_rebuild(elements_, domain_, moved))) {
       rebuild_neighbors();
     }
     compute_forces(dt);
-    half_kick(kick_kind_, ocean_, kick_arrays(), 0.5 * dt);
+    KickArrays second = kick_arrays();
+    if (drag) {  // the time-mean ocean stress of the step, from the second half kick
+      second.stress_x = tau_ocean_x_.data();
+      second.stress_y = tau_ocean_y_.data();
+      second.stress_weight = 1.0 / nsub;
+    }
+    half_kick(kick_kind_, ocean_, second, 0.5 * dt);
     if (contact_) contact_->after_substep(elements_, neighbors_->pairs(), domain_, dt);
-    if (drag) accumulate_ocean_stress(1.0 / nsub);
   }
   // Without a neighbor list nothing else wraps positions into a periodic domain.
   if (!neighbors_ && (domain_.periodic_x || domain_.periodic_y)) {

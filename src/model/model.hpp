@@ -109,7 +109,6 @@ class Model {
   void check_state(double t) const;
   void remap_and_export();
   bool slope_imported() const;
-  void accumulate_ocean_stress(double weight);
 
   // Configuration resolved once (STYLE rule 2: kernels chosen at initialization).
   Grid grid_;
