@@ -211,6 +211,7 @@ bool ThermoStage::step(const ThermoInputs& in, const RemapWeights& w, const Grid
   const thermo::ZeroLayerParams& zp = kernel_->params();
   const std::size_t nc = grid_->size();
   budget_ = StepBudget{};
+  heat_ = HeatTerms{};
   removal_heat_c_.assign(nc, 0.0);
   double frazil_mass_before = 0;
   for (double v : frazil_) frazil_mass_before += zp.rho_ice * v;
@@ -240,6 +241,7 @@ bool ThermoStage::step(const ThermoInputs& in, const RemapWeights& w, const Grid
   std::vector<char> remove;
   const thermo::ThermoTotals tot = kernel_->step_columns(in.dt, cols, f, &per, remove);
   budget_.terms.add_columns(tot.sum);
+  heat_.columns = tot.sum;
 
   const std::size_t n = e.size();
   // Heat the ice hands the ocean, per cell (J).
@@ -265,6 +267,7 @@ bool ThermoStage::step(const ThermoInputs& in, const RemapWeights& w, const Grid
     const std::vector<double> frac_e = w.to_elements_per_ice_area(frac_cell);
     const thermo::LateralMeltBooking lt = kernel_->apply_lateral_melt(cols, frac_e, &lat, remove);
     budget_.terms.add_lateral(lt);
+    heat_.lateral = lt;
     for (std::size_t i = 0; i < n; ++i) heat_e[i] += lat[i].heat_to_ocean;
   }
 
@@ -309,6 +312,7 @@ bool ThermoStage::step(const ThermoInputs& in, const RemapWeights& w, const Grid
     thermo::SlabOceanCells cells{sst_, frazil_, area, open, sal, q, heat_in, {}};
     const thermo::SlabOceanTotals st = thermo::slab_ocean_step(slab_params_, cells, in.dt);
     budget_.terms.add_frazil(st);
+    heat_.slab = st;
     if (create_from_frazil(e)) changed = true;
   }
 

@@ -64,6 +64,16 @@ class ThermoStage {
   const std::vector<double>& sst() const { return sst_; }
   const std::vector<double>& frazil_volume() const { return frazil_; }
 
+  /// Heat terms of the last step (J, summed over cells or elements), for heat-budget
+  /// diagnostics of the slab ocean (docs/results/arctic_seasons.md): the slab totals (zeros
+  /// unless thermo.ocean = slab), the column sums of the ice and the lateral melt bookings.
+  struct HeatTerms {
+    thermo::SlabOceanTotals slab;
+    thermo::ColumnBudget columns;
+    thermo::LateralMeltBooking lateral;
+  };
+  const HeatTerms& heat_terms() const { return heat_; }
+
   /// What the ice gave the ocean and the atmosphere over the last step (J or kg), for the
   /// Export stage: per element (extensive, in the store's current order: the Model permutes
   /// them with the elements) and, for elements removed in the step, per cell. Quantities,
@@ -134,6 +144,7 @@ class ThermoStage {
       sal_e_, stress_e_, qocn_e_, sens_e_, lat_e_, alb_e_;
   ExportTotals totals_;
   StepBudget budget_;
+  HeatTerms heat_;
 };
 
 }  // namespace floes

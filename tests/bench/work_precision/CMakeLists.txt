@@ -12,3 +12,11 @@ add_floes_script_test(wp_bench_smoke
 # runs, P3 SYPD: scripts/bench_p3.sh).
 add_executable(scene_run scene_run.cpp)
 target_link_libraries(scene_run PRIVATE floes_options floes_driver floes_model)
+# The seasonal cycle and slab-ocean heat budget of arctic_basin, month by month
+# (docs/results/arctic_seasons.md).
+add_executable(arctic_seasons arctic_seasons.cpp)
+target_link_libraries(arctic_seasons PRIVATE floes_options floes_driver floes_model)
+# The grid fields of one arctic_basin run, for the analysis of its grid error
+# (scripts/wp_arctic_analysis.py).
+add_executable(arctic_fields arctic_fields.cpp)
+target_link_libraries(arctic_fields PRIVATE floes_options floes_driver floes_model)
