@@ -18,7 +18,9 @@
 // with no tangential force (the grip leaves lateral contraction free: uniaxial stress).
 // Elements not glued feel the ordinary contact above. A wall moving outward (negative
 // velocity) then pulls its glued elements with it. The glued set is taken at the first pass
-// and is not part of the restart state (a restart re-glues the elements then within reach).
+// and kept with the walls' positions and reactions in the restart state (Model::save_state:
+// wall.glue_ready, wall.glued_count, wall.glued_id, wall.glued_at, wall.glued_d0), so a
+// restarted run pulls the same elements from the same rest distances.
 #include <array>
 #include <cstdint>
 #include <string>

@@ -310,6 +310,22 @@ void Model::save_state(StateBundle& s) const {
   s.reals["wall.velocity"] = wv;
   s.reals["wall.force_x"] = wfx;
   s.reals["wall.force_y"] = wfy;
+  // Glued walls: whether the glued set was taken, and the set (ids, last store indices,
+  // rest distances) of each wall one after the other, wall.glued_count[k] entries for wall k.
+  std::vector<std::int64_t> wready, wcount, wgid, wgat;
+  std::vector<double> wgd0;
+  for (const Wall& w : walls_) {
+    wready.push_back(w.glue_ready ? 1 : 0);
+    wcount.push_back(static_cast<std::int64_t>(w.glued_id.size()));
+    wgid.insert(wgid.end(), w.glued_id.begin(), w.glued_id.end());
+    wgat.insert(wgat.end(), w.glued_at.begin(), w.glued_at.end());
+    wgd0.insert(wgd0.end(), w.glued_d0.begin(), w.glued_d0.end());
+  }
+  s.integers["wall.glue_ready"] = wready;
+  s.integers["wall.glued_count"] = wcount;
+  s.integers["wall.glued_id"] = wgid;
+  s.integers["wall.glued_at"] = wgat;
+  s.reals["wall.glued_d0"] = wgd0;
 
   // Neighbor list: pairs, build positions, bound and counters.
   if (neighbors_) {
@@ -459,6 +475,19 @@ void Model::restore_state(const StateBundle& s) {
   const auto& wv = r.reals("wall.velocity", nw);
   const auto& wfx = r.reals("wall.force_x", nw);
   const auto& wfy = r.reals("wall.force_y", nw);
+  const auto& wready = r.integers("wall.glue_ready", nw);
+  const auto& wcount = r.integers("wall.glued_count", nw);
+  std::size_t nglued = 0;
+  for (std::int64_t c : wcount) {
+    if (c < 0) throw Error("restart entry 'wall.glued_count' holds " + std::to_string(c));
+    nglued += static_cast<std::size_t>(c);
+  }
+  const auto& wgid = r.integers("wall.glued_id", nglued);
+  const auto& wgat = r.integers("wall.glued_at", nglued);
+  const auto& wgd0 = r.reals("wall.glued_d0", nglued);
+  for (std::int64_t v : wgat) {
+    if (v < 0) throw Error("restart entry 'wall.glued_at' holds " + std::to_string(v));
+  }
 
   NeighborList::State ns;
   if (neighbors_) {
@@ -620,6 +649,15 @@ void Model::restore_state(const StateBundle& s) {
     walls_[k].velocity = wv[k];
     walls_[k].force_x = wfx[k];
     walls_[k].force_y = wfy[k];
+  }
+  for (std::size_t k = 0, at = 0; k < nw; ++k) {
+    Wall& w = walls_[k];
+    const std::size_t c = static_cast<std::size_t>(wcount[k]);
+    w.glue_ready = wready[k] != 0;
+    w.glued_id.assign(wgid.begin() + at, wgid.begin() + at + c);
+    w.glued_at.assign(wgat.begin() + at, wgat.begin() + at + c);
+    w.glued_d0.assign(wgd0.begin() + at, wgd0.begin() + at + c);
+    at += c;
   }
   if (neighbors_) neighbors_->restore(std::move(ns));
   if (hooke) hooke->restore(std::move(hs));

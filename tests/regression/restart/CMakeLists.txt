@@ -10,3 +10,8 @@ add_floes_script_test(restart_cli
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_restart_cli.sh" "$<TARGET_FILE:floes>"
           "${CMAKE_CURRENT_SOURCE_DIR}/restart_scene.yaml"
   LABELS regression TIMEOUT 60)
+
+# R1 for the lab-scene walls: configs/uniaxial_tension.yaml's glued pulling walls, 20 steps
+# vs 10 + restart + 10, bit for bit (positions, reactions, glued sets).
+add_floes_test(restart_walls SOURCES test_restart_walls.cpp DEPS floes_driver floes_io floes_model
+  LABELS regression TIMEOUT 120)
