@@ -103,6 +103,11 @@ class BondTable {
   void sort_by_elements();
   /// Drop broken bonds from the arrays (indices of the remaining bonds change).
   void compact();
+  /// The bonds keep[0], keep[1], ... (ascending indices of this table), in that order, with
+  /// element indices mapped to local_of[i] (for a rank's local elements in a parallel window).
+  /// No events; counts zero.
+  BondTable subset(const std::vector<std::uint32_t>& keep,
+                   const std::vector<std::int64_t>& local_of) const;
   /// The index of the bond between two global ids, or -1.
   std::int64_t find(std::int64_t id_a, std::int64_t id_b) const;
 

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <unordered_map>
 
 #include "bonds/sincos_block.hpp"
 #include "contact/calibration.hpp"
+#include "contact/window_pack.hpp"
 #include "core/config.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
@@ -408,20 +410,30 @@ void HopkinsContact::refresh_block_flags() {
   for (std::size_t b = 0; b < nb; ++b)
     if (!bonds_.intact[b] || bonds_.chi1[b] != 0.0 || bonds_.chi2[b] != 1.0)
       block_full_[b / kBondBlock] = 0;
-  // global ratios k_s / k_n, sigma_c / sigma_t, c_s / c_n (to 8 ulp), else per-bond arrays
-  ratios_ok_ = nb > 0 && kn_[0] > 0 && sig_t_[0] > 0 && cn_[0] > 0;
-  if (ratios_ok_) {
-    ratios_[0] = ks_[0] / kn_[0];
-    ratios_[1] = sig_c_[0] / sig_t_[0];
-    ratios_[2] = cs_[0] / cn_[0];
-    const double tol = 8 * std::numeric_limits<double>::epsilon();
-    auto same = [&](double v, double w) { return std::abs(v - w) <= tol * std::abs(v); };
-    for (std::size_t b = 0; b < nb && ratios_ok_; ++b)
-      ratios_ok_ = same(ks_[b], kn_[b] * ratios_[0]) && same(sig_c_[b], sig_t_[b] * ratios_[1]) &&
-                   same(cs_[b], cn_[b] * ratios_[2]);
+  if (inherit_ratios_) {  // a window's subset runs the kernel the full table chose
+    ratios_ok_ = inherited_ok_;
+    for (int q = 0; q < 3; ++q) ratios_[q] = inherited_[q];
+  } else {
+    ratios_ok_ = check_ratios(ratios_);
   }
   flags_version_ = bonds_.version();
   flags_valid_ = true;
+}
+
+bool HopkinsContact::check_ratios(double r[3]) const {
+  // global ratios k_s / k_n, sigma_c / sigma_t, c_s / c_n (to 8 ulp), else per-bond arrays
+  const std::size_t nb = bonds_.size();
+  bool ok = nb > 0 && kn_.size() == nb && kn_[0] > 0 && sig_t_[0] > 0 && cn_[0] > 0;
+  if (!ok) return false;
+  r[0] = ks_[0] / kn_[0];
+  r[1] = sig_c_[0] / sig_t_[0];
+  r[2] = cs_[0] / cn_[0];
+  const double tol = 8 * std::numeric_limits<double>::epsilon();
+  auto same = [&](double v, double w) { return std::abs(v - w) <= tol * std::abs(v); };
+  for (std::size_t b = 0; b < nb && ok; ++b)
+    ok = same(ks_[b], kn_[b] * r[0]) && same(sig_c_[b], sig_t_[b] * r[1]) &&
+         same(cs_[b], cn_[b] * r[2]);
+  return ok;
 }
 
 void HopkinsContact::bond_pass(ElementStore& e, const Domain& domain) {
@@ -446,6 +458,7 @@ void HopkinsContact::bond_pass(ElementStore& e, const Domain& domain) {
                     block_span = block_at<false, false>(isa_),
                     block_full_r = block_at<true, true>(isa_),
                     block_span_r = block_at<false, true>(isa_);
+  const std::uint8_t* brk = run_break_.empty() ? nullptr : run_break_.data();
   std::uint32_t run_i = nb ? bi[0] : 0;  // element i of the current run of bonds
   double run_fx = 0, run_fy = 0, run_t = 0;
   for (std::size_t b0 = 0; b0 < nb; b0 += kBondBlock) {
@@ -489,8 +502,20 @@ void HopkinsContact::bond_pass(ElementStore& e, const Domain& domain) {
     // 3. flagged bonds by the scalar path (failure, then force); scatter in bond order. The
     // sums on element i of a run of bonds with the same i are kept in registers and added
     // once when i changes (the order of every sum depends on the bond order alone).
+    // A run ends where the table's next bond has another element i, whether or not that bond
+    // still holds, so the runs depend on the table alone; a window's subset of the table also
+    // ends a run where the full table has bonds in between (run_break_), and so adds to
+    // every owned element in the serial order.
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t b = b0 + k;
+      const std::uint32_t i = bi[b], j = bj[b];
+      if (i != run_i || (brk && brk[b])) {
+        fx[run_i] += run_fx;
+        fy[run_i] += run_fy;
+        tq[run_i] += run_t;
+        run_i = i;
+        run_fx = run_fy = run_t = 0.0;
+      }
       if (!full && !bonds_.intact[b]) continue;
       double Fx = o.fx[k], Fy = o.fy[k], Ti = o.ti[k], Tj = o.tj[k];
       if (p_.failure && o.ok[k] == 0.0) {
@@ -500,14 +525,6 @@ void HopkinsContact::bond_pass(ElementStore& e, const Domain& domain) {
         Fy = F.fy;
         Ti = F.ti;
         Tj = F.tj;
-      }
-      const std::uint32_t i = bi[b], j = bj[b];
-      if (i != run_i) {
-        fx[run_i] += run_fx;
-        fy[run_i] += run_fy;
-        tq[run_i] += run_t;
-        run_i = i;
-        run_fx = run_fy = run_t = 0.0;
       }
       run_fx += Fx;
       run_fy += Fy;
@@ -648,6 +665,7 @@ void HopkinsContact::after_substep(ElementStore& e, const PairList& pairs, const
   if (!p_.ridging || hist_.size() != pairs.size()) return;
   const std::size_t np = pairs.size();
   const bool shifts = pairs.has_shifts();
+  const std::uint32_t substep = window_substep_++;
   bool any = false;
   for (const std::uint32_t k : free_pairs_) {
     const std::uint32_t i = pairs.i[k], j = pairs.j[k];
@@ -675,12 +693,18 @@ void HopkinsContact::after_substep(ElementStore& e, const PairList& pairs, const
     const double wi = fi ? 0.0 : fj ? 1.0 : ridge_share_i(hi, hj);
     dA_[i] += wi * dA;
     dA_[j] += (1.0 - wi) * dA;
-    ridged_area_ += dA;
+    if (!window_)
+      ridged_area_ += dA;
+    else if (owned_[std::min(i, j)])  // the canonical pair (LocalView::canonical)
+      ridge_log_.push_back({substep, pair_full_[k], dA});  // replayed in the serial order
   }
-  if (!any) return;
+  // In a window every rank takes part in the halo exchange below, ridging or not.
+  if (!any && !halo_) return;
+  if (!any) dA_.assign(e.size(), 0.0);
   dr_.assign(e.size(), 0.0);
   for (std::size_t n = 0; n < e.size(); ++n) {
     if (dA_[n] == 0) continue;
+    if (window_ && !owned_[n]) continue;  // a ghost's loss is its owner's to compute
     const double a = e.ice_area[n] - dA_[n];
     if (!(a > 0))
       throw InstabilityError("ridging removed all ice area of element id " +
@@ -693,6 +717,7 @@ void HopkinsContact::after_substep(ElementStore& e, const PairList& pairs, const
     dr_[n] = e.radius[n] - r;
     e.radius[n] = r;
   }
+  if (halo_) halo_({&e.ice_area, &e.radius, &dr_});  // ghosts: their owners' new footprints
   // the radii took up part of the plastic overlap: keep each pair's elastic overlap unchanged
   for (std::size_t k = 0; k < np; ++k) {
     HopkinsContactHistory& h = hist_[k];
@@ -700,6 +725,175 @@ void HopkinsContact::after_substep(ElementStore& e, const PairList& pairs, const
     h.delta_p = std::max(0.0, h.delta_p - dr_[pairs.i[k]] - dr_[pairs.j[k]]);
   }
   e.update_mass();
+}
+
+namespace {
+// +0.0 exactly (a -0.0 history value is packed: the full model must get the same bits).
+bool is_plus_zero(double v) {
+  return v == 0.0 && !std::signbit(v);
+}
+// The span of a bond at the end of a parallel window (pack_window / unpack_window).
+struct WindowSpan {
+  std::int64_t id_i, id_j;
+  double chi1, chi2;
+  std::uint8_t intact;
+};
+}  // namespace
+
+std::unique_ptr<ContactModel> HopkinsContact::localize(const ElementStore& full_e,
+                                                       const PairList& full_pairs,
+                                                       const ElementStore& local_e,
+                                                       const PairList& local_pairs,
+                                                       const LocalView& view) const {
+  if (hist_.size() != full_pairs.size() || bond_version_ != bonds_.version())
+    throw std::logic_error("HopkinsContact::localize: on_rebuild was not called for this list");
+  auto c = std::make_unique<HopkinsContact>(p_);
+  c->isa_ = isa_;
+  const std::vector<std::uint32_t>& ef = *view.element_full;
+  const std::vector<std::uint32_t>& pf = *view.pair_full;
+  const std::vector<std::uint8_t>& owned = *view.owned;
+  std::vector<std::int64_t> local_of(full_e.size(), -1);
+  for (std::size_t k = 0; k < ef.size(); ++k) local_of[ef[k]] = static_cast<std::int64_t>(k);
+  // bonds with both elements local and at least one owned, in the full table's order
+  std::vector<std::uint32_t> keep;
+  std::vector<std::int32_t> bond_local(bonds_.size(), -1);
+  for (std::size_t b = 0; b < bonds_.size(); ++b) {
+    const std::int64_t li = local_of[bonds_.i[b]], lj = local_of[bonds_.j[b]];
+    if (li < 0 || lj < 0 || !(owned[li] || owned[lj])) continue;
+    bond_local[b] = static_cast<std::int32_t>(keep.size());
+    keep.push_back(static_cast<std::uint32_t>(b));
+  }
+  c->bonds_ = bonds_.subset(keep, local_of);
+  const std::size_t nb = keep.size();
+  for (auto [dst, src] :
+       {std::pair{&c->kn_, &kn_}, std::pair{&c->ks_, &ks_}, std::pair{&c->sig_t_, &sig_t_},
+        std::pair{&c->sig_c_, &sig_c_}, std::pair{&c->cn_, &cn_}, std::pair{&c->cs_, &cs_}}) {
+    dst->resize(nb);
+    for (std::size_t b = 0; b < nb; ++b) (*dst)[b] = (*src)[keep[b]];
+  }
+  c->bond_version_ = c->bonds_.version();
+  c->run_break_.assign(nb, 0);
+  for (std::size_t b = 1; b < nb; ++b) c->run_break_[b] = keep[b] != keep[b - 1] + 1;
+  c->inherit_ratios_ = true;
+  c->inherited_ok_ = check_ratios(c->inherited_);
+  // pair state of the local pairs, and the unbonded contacts in the full model's order
+  const std::size_t np = pf.size();
+  c->keys_.resize(np);
+  c->hist_.resize(np);
+  c->pair_bond_.assign(np, -1);
+  c->bond_pair_.assign(nb, -1);
+  std::vector<std::int64_t> pair_local(full_pairs.size(), -1);
+  for (std::size_t k = 0; k < np; ++k) {
+    const std::uint32_t f = pf[k];
+    pair_local[f] = static_cast<std::int64_t>(k);
+    c->keys_[k] = keys_[f];
+    c->hist_[k] = hist_[f];
+    const std::int32_t fb = pair_bond_[f];
+    if (fb >= 0) {
+      c->pair_bond_[k] = bond_local[fb];
+      if (bond_pair_[fb] == static_cast<std::int32_t>(f) && bond_local[fb] >= 0)
+        c->bond_pair_[bond_local[fb]] = static_cast<std::int32_t>(k);
+    }
+  }
+  for (const std::uint32_t f : free_pairs_)
+    if (pair_local[f] >= 0) c->free_pairs_.push_back(static_cast<std::uint32_t>(pair_local[f]));
+  c->time_ = time_;
+  c->window_ = true;
+  c->pair_full_ = pf;
+  c->owned_ = owned;
+  (void)local_e;
+  (void)local_pairs;
+  return c;
+}
+
+void HopkinsContact::pack_window(const ElementStore&, const PairList& local_pairs,
+                                 const LocalView& view, std::vector<char>& out) const {
+  namespace wp = window_pack;
+  wp::put(out, time_);
+  // history of the canonical pairs that have one
+  std::vector<std::uint32_t> idx;
+  std::vector<HopkinsContactHistory> h;
+  for (std::size_t k = 0; k < local_pairs.size(); ++k) {
+    const HopkinsContactHistory& v = hist_[k];
+    if (is_plus_zero(v.xi_x) && is_plus_zero(v.xi_y) && is_plus_zero(v.delta_p)) continue;
+    if (!view.canonical(local_pairs.i[k], local_pairs.j[k])) continue;
+    idx.push_back(pair_full_[k]);
+    h.push_back(v);
+  }
+  wp::put_vector(out, idx);
+  wp::put_vector(out, h);
+  // failure events of the canonical bonds, in the order recorded, and those bonds' spans
+  std::vector<BondBreakEvent> ev;
+  std::vector<WindowSpan> spans;
+  for (const BondBreakEvent& x : bonds_.events()) {
+    const std::int64_t b = bonds_.find(x.id_i, x.id_j);
+    if (b < 0 || !view.canonical(bonds_.i[b], bonds_.j[b])) continue;
+    ev.push_back(x);
+    spans.push_back({x.id_i, x.id_j, bonds_.chi1[b], bonds_.chi2[b], bonds_.intact[b]});
+  }
+  wp::put_vector(out, ev);
+  wp::put_vector(out, spans);
+  wp::put_vector(out, ridge_log_);
+}
+
+void HopkinsContact::unpack_window(const ElementStore&, const PairList& full_pairs,
+                                   const std::vector<std::vector<char>>& packed) {
+  namespace wp = window_pack;
+  if (hist_.size() != full_pairs.size())
+    throw std::logic_error("HopkinsContact::unpack_window: not the model of this pair list");
+  std::fill(hist_.begin(), hist_.end(), HopkinsContactHistory{});
+  struct Ev {
+    BondBreakEvent ev;
+    std::int64_t bond;
+    std::size_t rank, seq;
+  };
+  std::vector<Ev> events;
+  std::vector<RidgeLog> log;
+  for (std::size_t r = 0; r < packed.size(); ++r) {
+    wp::Reader in(packed[r]);
+    const double t = in.get<double>();
+    if (r == 0) time_ = t;
+    const auto idx = in.get_vector<std::uint32_t>();
+    const auto h = in.get_vector<HopkinsContactHistory>();
+    for (std::size_t n = 0; n < idx.size(); ++n) hist_[idx[n]] = h[n];
+    const auto ev = in.get_vector<BondBreakEvent>();
+    const auto spans = in.get_vector<WindowSpan>();
+    for (std::size_t n = 0; n < ev.size(); ++n) {
+      const std::int64_t b = bonds_.find(ev[n].id_i, ev[n].id_j);
+      if (b < 0) throw std::logic_error("HopkinsContact::unpack_window: unknown bond");
+      events.push_back({ev[n], b, r, n});
+      bonds_.chi1[b] = spans[n].chi1;
+      bonds_.chi2[b] = spans[n].chi2;
+      bonds_.intact[b] = spans[n].intact;
+    }
+    const auto rl = in.get_vector<RidgeLog>();
+    log.insert(log.end(), rl.begin(), rl.end());
+  }
+  // The serial run records the failures sub-step by sub-step in bond order, and a bond that
+  // breaks joins the unbonded contacts at the end of the list.
+  std::stable_sort(events.begin(), events.end(), [](const Ev& a, const Ev& b) {
+    if (a.ev.time != b.ev.time) return a.ev.time < b.ev.time;
+    if (a.bond != b.bond) return a.bond < b.bond;
+    return a.seq < b.seq;
+  });
+  for (const Ev& x : events) {
+    bonds_.record(x.ev);
+    if (x.ev.full && x.bond < static_cast<std::int64_t>(bond_pair_.size()) &&
+        bond_pair_[x.bond] >= 0)
+      free_pairs_.push_back(static_cast<std::uint32_t>(bond_pair_[x.bond]));
+  }
+  flags_valid_ = false;  // spans moved
+  // Ridged area: sub-step by sub-step in the order of the unbonded-contact list.
+  if (!log.empty()) {
+    std::vector<std::uint32_t> pos(full_pairs.size(), 0);
+    for (std::size_t q = 0; q < free_pairs_.size(); ++q)
+      pos[free_pairs_[q]] = static_cast<std::uint32_t>(q);
+    std::sort(log.begin(), log.end(), [&pos](const RidgeLog& a, const RidgeLog& b) {
+      if (a.substep != b.substep) return a.substep < b.substep;
+      return pos[a.full_pair] < pos[b.full_pair];
+    });
+    for (const RidgeLog& x : log) ridged_area_ += x.dA;
+  }
 }
 
 double HopkinsContact::max_stiffness(const ElementStore& e) const {

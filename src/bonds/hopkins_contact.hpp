@@ -72,6 +72,19 @@ class HopkinsContact final : public ContactModel {
   double max_stiffness(const ElementStore& elements) const override;
   void after_substep(ElementStore& elements, const PairList& pairs, const Domain& domain,
                      double dt) override;
+  /// Parallel windows: the local copy holds the bonds with an owned element, their constants
+  /// and the pair state exactly as this model has them. Packed per window: the canonical
+  /// pairs' history, the canonical bonds' failure events and final spans, and a log of the
+  /// canonical pairs' ridged area per sub-step, replayed on the full model in the serial order.
+  std::unique_ptr<ContactModel> localize(const ElementStore& full_elements,
+                                         const PairList& full_pairs,
+                                         const ElementStore& local_elements,
+                                         const PairList& local_pairs,
+                                         const LocalView& view) const override;
+  void pack_window(const ElementStore& local_elements, const PairList& local_pairs,
+                   const LocalView& view, std::vector<char>& out) const override;
+  void unpack_window(const ElementStore& full_elements, const PairList& full_pairs,
+                     const std::vector<std::vector<char>>& packed) override;
 
   /// Initial bonds of a random packing: every pair with gap below bond_gap * min(r_i, r_j),
   /// width 2 min(r_i, r_j). Returns the number created.
@@ -164,6 +177,9 @@ class HopkinsContact final : public ContactModel {
   void bond_pass(ElementStore& e, const Domain& domain);
   /// Which blocks of bonds are all intact over their full width (the fast path).
   void refresh_block_flags();
+  /// Whether k_s / k_n, sigma_c / sigma_t, c_s / c_n are global constants (to 8 ulp), and
+  /// their values: the bond pass then reads fewer arrays.
+  bool check_ratios(double r[3]) const;
   /// One bond by the reference path: failure check (partial/full, recorded), then force.
   /// Returns false when the bond broke.
   bool bond_scalar(const ElementStore& e, const Domain& domain, std::size_t b, BondForce& out);
@@ -197,6 +213,21 @@ class HopkinsContact final : public ContactModel {
   double ratios_[3] = {0, 0, 0};
   double time_ = 0;
   double ridged_area_ = 0;
+
+  // ---- a local copy in a parallel window (localize); all empty/false in the full model
+  bool window_ = false;
+  std::vector<std::uint8_t> run_break_;  // 1: the full table has other bonds before this one
+  bool inherit_ratios_ = false;          // the kernel choice of the full table, not this subset
+  bool inherited_ok_ = false;
+  double inherited_[3] = {0, 0, 0};
+  std::vector<std::uint32_t> pair_full_;  // local pair -> full pair index
+  std::vector<std::uint8_t> owned_;       // local element owned by this rank
+  std::uint32_t window_substep_ = 0;
+  struct RidgeLog {
+    std::uint32_t substep, full_pair;
+    double dA;
+  };
+  std::vector<RidgeLog> ridge_log_;  // canonical pairs' ridged area, in sub-step order
 };
 
 }  // namespace floes

@@ -3,13 +3,38 @@
 // Kernels are stateless functions of named parameters; a ContactModel applies its kernel over
 // the pair list and keeps the per-pair history (tangential spring, ...), keyed by the
 // global-id pair so it survives neighbor rebuilds, reordering and migration.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <initializer_list>
+#include <memory>
 #include <string_view>
+#include <vector>
 
 #include "core/domain.hpp"
 #include "elements/element_store.hpp"
 #include "neighbors/pair_list.hpp"
 
 namespace floes {
+
+/// One rank's part of the elements during a parallel dynamics window (ARCHITECTURE
+/// "Parallelism", model.cpp): the elements the rank owns (a contiguous block of the full
+/// element order) and its ghosts (every element that shares a pair or a bond with an owned
+/// one), copied in the full order, and the full list's pairs that touch an owned element.
+/// Because the local order is the full order restricted, every owned element meets its pairs
+/// and bonds in the same order as in the full (serial) problem: same sums, same bits.
+struct LocalView {
+  const std::vector<std::uint32_t>* element_full = nullptr;  // local element -> full index
+  const std::vector<std::uint32_t>* pair_full = nullptr;     // local pair -> full pair index
+  const std::vector<std::uint8_t>* owned = nullptr;          // 1: the local element is owned
+  /// The pair or bond (lower local order index a) is this rank's to report: exactly one rank
+  /// is canonical for each pair and bond of the full problem.
+  bool canonical(std::uint32_t a, std::uint32_t b) const { return (*owned)[a < b ? a : b] != 0; }
+};
+
+/// Refreshes, on every rank, the ghost copies of the listed per-element arrays of the local
+/// store from their owners (a collective call: every rank calls it at the same point).
+using HaloExchange = std::function<void(std::initializer_list<std::vector<double>*>)>;
 
 class ContactModel {
  public:
@@ -27,6 +52,34 @@ class ContactModel {
   /// After the position update of a sub-step: plastic processes (ridging) that change state.
   virtual void after_substep(ElementStore& elements, const PairList& pairs, const Domain& domain,
                              double dt) {}
+
+  // ---- parallel dynamics windows (model.cpp). Between two synchronisations each rank runs
+  // the sub-steps of its owned elements on a local copy of this model; at the end of the
+  // window the per-pair and per-bond state each rank is canonical for is gathered back.
+
+  /// A copy of this (full) model restricted to a rank's local elements and pairs, with exactly
+  /// the per-pair and per-bond state and derived constants this model holds (nothing
+  /// recomputed, so the window gives the serial bits). nullptr: the model has no windowed form
+  /// (the Model then keeps every rank on the whole problem).
+  virtual std::unique_ptr<ContactModel> localize(const ElementStore& full_elements,
+                                                 const PairList& full_pairs,
+                                                 const ElementStore& local_elements,
+                                                 const PairList& local_pairs,
+                                                 const LocalView& view) const {
+    return nullptr;
+  }
+  /// On the local copy: append the state this rank is canonical for (view.canonical) to out.
+  virtual void pack_window(const ElementStore& local_elements, const PairList& local_pairs,
+                           const LocalView& view, std::vector<char>& out) const {}
+  /// On the full model: apply what every rank packed (one buffer per rank, rank order), so
+  /// that this model holds what the serial run would.
+  virtual void unpack_window(const ElementStore& full_elements, const PairList& full_pairs,
+                             const std::vector<std::vector<char>>& packed) {}
+  /// A halo exchange for after_substep on a local copy (unset: serial, no ghosts).
+  void set_halo(HaloExchange h) { halo_ = std::move(h); }
+
+ protected:
+  HaloExchange halo_;
 };
 
 }  // namespace floes

@@ -5,12 +5,13 @@
 #include "contact/hooke.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
+#include "contact/window_pack.hpp"
 #include "core/error.hpp"
 
 namespace floes {
@@ -222,6 +223,71 @@ void HookeContact::set_isa(Isa isa) {
     throw ConfigError(msg.str());
   }
   isa_ = isa;
+}
+
+std::unique_ptr<ContactModel> HookeContact::localize(const ElementStore&, const PairList&,
+                                                     const ElementStore& local_elements,
+                                                     const PairList& local_pairs,
+                                                     const LocalView& view) const {
+  check_aligned_size(xi_x_.size());
+  auto c = std::make_unique<HookeContact>(params_);
+  c->isa_ = isa_;
+  c->tracking_ = true;
+  const std::vector<std::uint32_t>& pf = *view.pair_full;
+  const std::size_t np = pf.size();
+  c->xi_x_.resize(np);
+  c->xi_y_.resize(np);
+  c->m_eff_.resize(np);
+  for (std::size_t k = 0; k < np; ++k) {
+    c->xi_x_[k] = xi_x_[pf[k]];
+    c->xi_y_[k] = xi_y_[pf[k]];
+    c->m_eff_[k] = m_eff_[pf[k]];
+  }
+  // The local copy is never rebuilt (a window ends at every neighbor rebuild): the keys only.
+  c->history_.reset(local_elements, local_pairs);
+  return c;
+}
+
+void HookeContact::check_aligned_size(std::size_t n) const {
+  if (!tracking_ || m_eff_.size() != n || xi_y_.size() != n) {
+    throw std::logic_error("HookeContact: on_rebuild was not called for this pair list");
+  }
+}
+
+void HookeContact::pack_window(const ElementStore&, const PairList& local_pairs,
+                               const LocalView& view, std::vector<char>& out) const {
+  // (full pair index, xi_x, xi_y) of every canonical pair with a non-zero spring
+  std::vector<std::uint32_t> idx;
+  std::vector<double> xs, ys;
+  for (std::size_t k = 0; k < local_pairs.size(); ++k) {
+    if (!view.canonical(local_pairs.i[k], local_pairs.j[k])) continue;
+    // a -0.0 spring is sent too: the full model must get the same bits
+    if (xi_x_[k] == 0.0 && xi_y_[k] == 0.0 && !std::signbit(xi_x_[k]) && !std::signbit(xi_y_[k]))
+      continue;
+    idx.push_back((*view.pair_full)[k]);
+    xs.push_back(xi_x_[k]);
+    ys.push_back(xi_y_[k]);
+  }
+  window_pack::put_vector(out, idx);
+  window_pack::put_vector(out, xs);
+  window_pack::put_vector(out, ys);
+}
+
+void HookeContact::unpack_window(const ElementStore&, const PairList& full_pairs,
+                                 const std::vector<std::vector<char>>& packed) {
+  check_aligned(full_pairs);
+  std::fill(xi_x_.begin(), xi_x_.end(), 0.0);
+  std::fill(xi_y_.begin(), xi_y_.end(), 0.0);
+  for (const std::vector<char>& b : packed) {
+    window_pack::Reader r(b);
+    const auto idx = r.get_vector<std::uint32_t>();
+    const auto xs = r.get_vector<double>();
+    const auto ys = r.get_vector<double>();
+    for (std::size_t n = 0; n < idx.size(); ++n) {
+      xi_x_[idx[n]] = xs[n];
+      xi_y_[idx[n]] = ys[n];
+    }
+  }
 }
 
 double HookeContact::max_stiffness(const ElementStore&) const {

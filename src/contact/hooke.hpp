@@ -124,12 +124,24 @@ class HookeContact : public ContactModel {
                   double dt) override;
   /// max(kn, kt), N m-1.
   double max_stiffness(const ElementStore& elements) const override;
+  /// Parallel windows: the springs and reduced masses of the local pairs (copied, not
+  /// recomputed); pack/unpack the non-zero springs of the canonical pairs.
+  std::unique_ptr<ContactModel> localize(const ElementStore& full_elements,
+                                         const PairList& full_pairs,
+                                         const ElementStore& local_elements,
+                                         const PairList& local_pairs,
+                                         const LocalView& view) const override;
+  void pack_window(const ElementStore& local_elements, const PairList& local_pairs,
+                   const LocalView& view, std::vector<char>& out) const override;
+  void unpack_window(const ElementStore& full_elements, const PairList& full_pairs,
+                     const std::vector<std::vector<char>>& packed) override;
 
   /// Recompute the reduced mass of every listed pair from the store (call after masses or
   /// kinds change between rebuilds; on_rebuild does it).
   void update_masses(const ElementStore& elements, const PairList& pairs);
   /// Throws std::logic_error when on_rebuild was not called for this list.
   void check_aligned(const PairList& pairs) const;
+  void check_aligned_size(std::size_t n) const;
 
   const HookeParams& params() const { return params_; }
   /// Instruction-set level of the pair loop: the best the CPU supports unless set. Every

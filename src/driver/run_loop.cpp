@@ -123,7 +123,13 @@ int run_scene(const Config& cfg, const RunOptions& opt) {
                   static_cast<long long>(st.elements_removed));
     }
     if (model.comm().parallel()) {
-      if (model.split_kicks()) {
+      if (model.decomposed()) {
+        std::printf(
+            "floes: %d MPI ranks (decomposed dynamics: owned elements and ghosts between "
+            "rebuilds), %lld owner changes at %lld neighbor rebuilds\n",
+            model.comm().size(), static_cast<long long>(st.owner_changes),
+            static_cast<long long>(st.neighbor_builds));
+      } else if (model.split_kicks()) {
         std::printf("floes: %d MPI ranks (replicated state, implicit half kicks in blocks), %lld "
                     "owner changes at %lld neighbor rebuilds\n",
                     model.comm().size(), static_cast<long long>(st.owner_changes),

@@ -130,8 +130,11 @@ double drift(ElementStore& e, const InverseMass& inv, const Domain& d, double dt
 }
 
 double drift(ElementStore& e, const Domain& d, double dt) {
+  return drift_range(e, 0, e.size(), dt);
+}
+
+double drift_range(ElementStore& e, std::size_t begin, std::size_t end, double dt) {
   // Mobility from the kind array (no inverse masses needed for a drift).
-  const std::size_t n = e.size();
   double* __restrict x = e.x.data();
   double* __restrict y = e.y.data();
   double* __restrict th = e.theta.data();
@@ -141,7 +144,7 @@ double drift(ElementStore& e, const Domain& d, double dt) {
   const std::uint8_t* __restrict kind = e.kind.data();
   const std::uint8_t mobile = static_cast<std::uint8_t>(ElementKind::Mobile);
   double v2max = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = begin; k < end; ++k) {
     const double m = kind[k] == mobile ? 1.0 : 0.0;
     const double u = m * vx[k], v = m * vy[k];
     x[k] += dt * u;

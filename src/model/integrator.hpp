@@ -37,6 +37,8 @@ void half_kick_explicit(ElementStore& elements, double dt_half);
 /// x += dt v, theta += dt omega for mobile elements (no wrapping, see above). Returns
 /// dt * max |v| (m), a bound on any element's displacement, for NeighborList::needs_rebuild.
 double drift(ElementStore& elements, const Domain& domain, double dt);
+/// The same for elements [begin, end) only (a rank's owned elements in a parallel window).
+double drift_range(ElementStore& elements, std::size_t begin, std::size_t end, double dt);
 double drift(ElementStore& elements, const InverseMass& inv, const Domain& domain, double dt);
 
 /// Map every position into the domain along its periodic directions (invalidates the image

@@ -46,6 +46,11 @@ void Model::declare_config(Schema& s) {
   s.add_bool("domain.periodic_y", false,
              "periodic boundary in y (the grid's extent is the period)");
 
+  s.add_choice("parallel.dynamics", "decomposed", {"decomposed", "replicated"},
+               "on several MPI ranks: decomposed (each rank advances the elements it owns, with "
+               "ghost copies of their neighbours, between neighbor rebuilds) or replicated "
+               "(every rank does every pair; only the implicit drag kicks are split). Both "
+               "give the serial answer bit for bit");
   s.add_bool("dynamics.enabled", true, "integrate element motion (false: thermodynamics only)");
   s.add_double("dynamics.cfl", 0.15, "1", 1e-3, 0.5,
                "C_dt in dt_stable = C_dt min sqrt(m_red / k_pair) (PHYSICS §2)");
@@ -211,6 +216,9 @@ Model::Model(const Config& cfg, Comm comm) : comm_(std::move(comm)), grid_(Grid:
     np.skin = std::max(cfg.get_double("dynamics.skin_fraction") * rmax, 1e-9 * (rmax + 1.0));
     neighbors_ = std::make_unique<NeighborList>(np);
   }
+  windowed_ = comm_.parallel() && neighbors_ && walls_.empty() &&
+              cfg.get_string("parallel.dynamics") == "decomposed" &&
+              (contact == "hooke" || contact == "hopkins");
   if (dynamics_on_ && elements_.size() > 0) {
     sample_forcing();
     tau_ocean_x_.assign(elements_.size(), 0.0);
@@ -459,6 +467,7 @@ void Model::rebuild_neighbors() {
     auto old = v;
     for (std::size_t k = 0; k < perm.size(); ++k) v[k] = old[perm[k]];
   };
+  if (windowed_) rebuild_perm_ = perm;  // owner changes: counted when the window opens
   if (split_kicks() && !perm.empty()) {
     // New element k was old element perm[k]: its owner changes when the two positions fall in
     // different blocks (the offsets depend only on the count, which a build does not change).
@@ -489,6 +498,11 @@ void Model::rebuild_neighbors() {
 }
 
 void Model::compute_forces(double dt) {
+  if (win_.open) {
+    win_.e.clear_forces();
+    win_.contact->add_forces(win_.e, win_.pairs, domain_, dt);
+    return;
+  }
   elements_.clear_forces();
   if (contact_) contact_->add_forces(elements_, neighbors_->pairs(), domain_, dt);
   if (!walls_.empty()) add_wall_forces(walls_, wall_params_, elements_);
@@ -502,6 +516,7 @@ void Model::run_dynamics(double dt_couple) {
   stats_.last_substeps = nsub;
   stats_.last_dt_stable = dt_stable;
   auto kick_arrays = [&]() {
+    if (win_.open) return window_kick_arrays();
     KickArrays k;
     k.n = elements_.size();
     k.mass = elements_.mass.data();
@@ -525,35 +540,70 @@ void Model::run_dynamics(double dt_couple) {
   tau_ocean_y_.assign(n, 0.0);
   const bool drag = kick_kind_ == KickKind::Drag || kick_kind_ == KickKind::DragCoriolis;
   auto t = StageClock::now();
+  if (windowed_ && !needs_rebuild_) open_window();  // else the first rebuild opens it
+  lap(t, times_.neighbors);
   for (int s = 0; s < nsub; ++s) {
-    kick_blocks(kick_arrays(), 0.5 * dt);
-    gather_velocities();  // the drift and the forces read every element's velocity
-    const double moved = drift(elements_, domain_, dt);
-    if (!walls_.empty()) move_walls(walls_, dt);
+    double moved;
+    if (win_.open) {
+      // Decomposed: this rank's owned elements, then their ghosts from their owners.
+      half_kick(kick_kind_, ocean_, kick_arrays(), 0.5 * dt);
+      moved = comm_.max(drift_range(win_.e, win_.own_lo, win_.own_hi, dt));
+      halo({&win_.e.x, &win_.e.y, &win_.e.theta, &win_.e.vx, &win_.e.vy, &win_.e.omega});
+    } else {
+      kick_blocks(kick_arrays(), 0.5 * dt);
+      gather_velocities();  // the drift and the forces read every element's velocity
+      moved = drift(elements_, domain_, dt);
+      if (!walls_.empty()) move_walls(walls_, dt);
+    }
     // Instability guard inside the step: drift returns dt · max |v| (a NaN speed makes it
-    // NaN, which fails the test too).
-    if (!(moved <= dt * max_speed_)) check_state(time_ + (s + 1) * dt);
+    // NaN, which fails the test too). In a window every rank sees the same maximum.
+    if (!(moved <= dt * max_speed_)) {
+      if (win_.open) close_window();
+      check_state(time_ + (s + 1) * dt);
+    }
     lap(t, times_.integrate);
-    if (neighbors_ && (needs_rebuild_ || neighbors_->needs_rebuild(elements_, domain_, moved))) {
-      if (drag) gather_ocean_stress();  // before the reorder moves elements between blocks
-      rebuild_neighbors();
+    if (neighbors_) {
+      bool rebuild = needs_rebuild_;
+      if (!rebuild && win_.open) {
+        rebuild = neighbors_->needs_rebuild(win_.e, domain_, moved, win_.element_full, win_.own_lo,
+                                            win_.own_hi, [this](double v) { return comm_.max(v); });
+      } else if (!rebuild) {
+        rebuild = neighbors_->needs_rebuild(elements_, domain_, moved);
+      }
+      if (rebuild) {
+        if (win_.open) close_window();
+        if (drag) gather_ocean_stress();  // before the reorder moves elements between blocks
+        rebuild_neighbors();
+        if (windowed_) open_window();
+      }
     }
     lap(t, times_.neighbors);
     compute_forces(dt);
     lap(t, times_.forces);
     KickArrays second = kick_arrays();
     if (drag) {  // the time-mean ocean stress of the step, from the second half kick
-      second.stress_x = tau_ocean_x_.data();
-      second.stress_y = tau_ocean_y_.data();
+      second.stress_x = win_.open ? win_.tau_ocean_x.data() + win_.own_lo : tau_ocean_x_.data();
+      second.stress_y = win_.open ? win_.tau_ocean_y.data() + win_.own_lo : tau_ocean_y_.data();
       second.stress_weight = 1.0 / nsub;
     }
-    kick_blocks(second, 0.5 * dt);
+    if (win_.open)
+      half_kick(kick_kind_, ocean_, second, 0.5 * dt);
+    else
+      kick_blocks(second, 0.5 * dt);
     lap(t, times_.integrate);
-    if (contact_) contact_->after_substep(elements_, neighbors_->pairs(), domain_, dt);
+    if (win_.open)
+      win_.contact->after_substep(win_.e, win_.pairs, domain_, dt);
+    else if (contact_)
+      contact_->after_substep(elements_, neighbors_->pairs(), domain_, dt);
     lap(t, times_.forces);
   }
-  gather_velocities();  // of the last half kick
-  if (drag) gather_ocean_stress();
+  if (win_.open) {
+    close_window();
+  } else {
+    gather_velocities();  // of the last half kick
+    if (drag) gather_ocean_stress();
+  }
+  lap(t, times_.neighbors);
   // Without a neighbor list nothing else wraps positions into a periodic domain.
   if (!neighbors_ && (domain_.periodic_x || domain_.periodic_y)) {
     for (std::size_t i = 0; i < elements_.size(); ++i) {
@@ -562,6 +612,217 @@ void Model::run_dynamics(double dt_couple) {
   }
   stats_.substeps += nsub;
   stats_.element_substeps += static_cast<double>(nsub) * static_cast<double>(n);
+}
+
+// ---- Decomposed dynamics. Between two neighbor rebuilds rank r owns the elements
+// [off[r], off[r + 1]) of the full (Morton) order, blocks of equal work (elements plus their
+// pairs and bonds). Its window holds those elements and their ghosts (every element that
+// shares a pair or a bond with an owned one) in the full order, the full list's pairs that
+// touch an owned element, and a local copy of the contact model (ContactModel::localize).
+// Each sub-step: half kick and drift of the owned elements, ghost positions and velocities
+// from their owners (Comm::exchange, one message per neighbouring rank), forces over the
+// local pairs, half kick, plastic pass (its own halo for the ridged footprints). Since the
+// local order is the full order restricted, every owned element adds its pair and bond
+// forces in the serial order: the same bits on any number of ranks. At a rebuild (and at the
+// end of the coupling step) the window closes: the owned blocks are gathered, the canonical
+// per-pair and per-bond state goes back into the full contact model, and every rank holds
+// the whole state again (thermodynamics, remap, output and restarts see the serial state).
+
+KickArrays Model::window_kick_arrays() {
+  Window& w = win_;
+  const std::size_t lo = w.own_lo;
+  KickArrays k;
+  k.n = w.own_hi - lo;
+  k.mass = w.e.mass.data() + lo;
+  k.inertia = w.e.inertia.data() + lo;
+  k.area = w.e.ice_area.data() + lo;
+  k.fx = w.e.fx.data() + lo;
+  k.fy = w.e.fy.data() + lo;
+  k.fx_ext = w.fext_x.data() + lo;
+  k.fy_ext = w.fext_y.data() + lo;
+  k.torque = w.e.torque.data() + lo;
+  k.uw = w.uw.data() + lo;
+  k.vw = w.vw.data() + lo;
+  k.coriolis = w.coriolis.data() + lo;
+  k.mobile = w.mobile.data() + lo;
+  k.vx = w.e.vx.data() + lo;
+  k.vy = w.e.vy.data() + lo;
+  k.omega = w.e.omega.data() + lo;
+  return k;
+}
+
+void Model::open_window() {
+  Window& w = win_;
+  const PairList& fp = neighbors_->pairs();
+  const std::size_t n = elements_.size();
+  const int nr = comm_.size(), me = comm_.rank();
+  const BondTable* bonds = hopkins_ ? &hopkins_->bonds() : nullptr;
+  // Blocks of equal work: an element costs 1, each of its pairs and bonds 1 more.
+  std::vector<double> work(n, 1.0);
+  for (std::size_t k = 0; k < fp.size(); ++k) work[fp.i[k]] += 1.0, work[fp.j[k]] += 1.0;
+  if (bonds)
+    for (std::size_t b = 0; b < bonds->size(); ++b)
+      if (bonds->intact[b]) work[bonds->i[b]] += 1.0, work[bonds->j[b]] += 1.0;
+  const std::vector<std::size_t> off = weighted_block_offsets(work, nr);
+  std::vector<int> owner(n);
+  for (int r = 0; r < nr; ++r)
+    for (std::size_t k = off[r]; k < off[r + 1]; ++k) owner[k] = r;
+  if (!rebuild_perm_.empty() && rebuild_perm_.size() == n && w.offsets.size() == off.size() &&
+      w.offsets.back() == n) {
+    std::vector<int> old_owner(n);
+    for (int r = 0; r < nr; ++r)
+      for (std::size_t k = w.offsets[r]; k < w.offsets[r + 1]; ++k) old_owner[k] = r;
+    for (std::size_t k = 0; k < n; ++k)
+      stats_.owner_changes += owner[k] != old_owner[rebuild_perm_[k]];
+  }
+  rebuild_perm_.clear();
+  w.offsets = off;
+  // Ghosts and the halo plan (full indices; every rank derives the same plan).
+  std::vector<std::uint8_t> local(n, 0);
+  for (std::size_t k = off[me]; k < off[me + 1]; ++k) local[k] = 1;
+  std::vector<std::vector<std::uint32_t>> send(nr), recv(nr);
+  auto link = [&](std::uint32_t a, std::uint32_t b) {
+    const int oa = owner[a], ob = owner[b];
+    if (oa == ob) return;
+    if (oa == me) {
+      local[b] = 1;
+      send[ob].push_back(a);
+      recv[ob].push_back(b);
+    } else if (ob == me) {
+      local[a] = 1;
+      send[oa].push_back(b);
+      recv[oa].push_back(a);
+    }
+  };
+  for (std::size_t k = 0; k < fp.size(); ++k) link(fp.i[k], fp.j[k]);
+  if (bonds)
+    for (std::size_t b = 0; b < bonds->size(); ++b) link(bonds->i[b], bonds->j[b]);
+  w.element_full.clear();
+  std::vector<std::int64_t> local_of(n, -1);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!local[k]) continue;
+    local_of[k] = static_cast<std::int64_t>(w.element_full.size());
+    w.element_full.push_back(static_cast<std::uint32_t>(k));
+  }
+  for (int r = 0; r < nr; ++r) {
+    for (auto* v : {&send[r], &recv[r]}) {
+      std::sort(v->begin(), v->end());
+      v->erase(std::unique(v->begin(), v->end()), v->end());
+      for (auto& x : *v) x = static_cast<std::uint32_t>(local_of[x]);
+    }
+  }
+  w.send = std::move(send);
+  w.recv = std::move(recv);
+  const std::size_t nl = w.element_full.size();
+  w.own_lo = static_cast<std::size_t>(local_of[off[me]] < 0 ? 0 : local_of[off[me]]);
+  w.own_hi = w.own_lo + (off[me + 1] - off[me]);
+  w.owned.assign(nl, 0);
+  for (std::size_t k = w.own_lo; k < w.own_hi; ++k) w.owned[k] = 1;
+  // The local store and per-element forcing, copied in the full order.
+  ElementStore& e = w.e;
+  e.clear();
+  e.set_mass_params(elements_.mass_params());
+  for (int f = 0; f < kFieldCount; ++f) {
+    const std::vector<double>& src = elements_.field(static_cast<Field>(f));
+    std::vector<double>& dst = e.field(static_cast<Field>(f));
+    dst.resize(nl);
+    for (std::size_t k = 0; k < nl; ++k) dst[k] = src[w.element_full[k]];
+  }
+  e.kind.resize(nl);
+  e.id.resize(nl);
+  for (std::size_t k = 0; k < nl; ++k) {
+    e.kind[k] = elements_.kind[w.element_full[k]];
+    e.id[k] = elements_.id[w.element_full[k]];
+  }
+  e.set_next_id(elements_.next_id());
+  auto copy = [&w, nl](const auto& src, auto& dst) {
+    dst.resize(nl);
+    for (std::size_t k = 0; k < nl; ++k) dst[k] = src[w.element_full[k]];
+  };
+  copy(uw_, w.uw);
+  copy(vw_, w.vw);
+  copy(fext_x_, w.fext_x);
+  copy(fext_y_, w.fext_y);
+  copy(coriolis_, w.coriolis);
+  copy(mobile_, w.mobile);
+  copy(tau_ocean_x_, w.tau_ocean_x);
+  copy(tau_ocean_y_, w.tau_ocean_y);
+  // The full list's pairs with an owned element, in the full order (both parts).
+  PairList& pl = w.pairs;
+  pl.clear();
+  w.pair_full.clear();
+  const bool shifts = fp.has_shifts();
+  for (std::size_t k = 0; k < fp.size(); ++k) {
+    if (k == fp.shifted_begin) pl.shifted_begin = pl.size();
+    if (owner[fp.i[k]] != me && owner[fp.j[k]] != me) continue;
+    pl.i.push_back(static_cast<std::uint32_t>(local_of[fp.i[k]]));
+    pl.j.push_back(static_cast<std::uint32_t>(local_of[fp.j[k]]));
+    if (shifts) {
+      pl.shift_x.push_back(fp.shift_x[k]);
+      pl.shift_y.push_back(fp.shift_y[k]);
+    }
+    w.pair_full.push_back(static_cast<std::uint32_t>(k));
+  }
+  if (fp.shifted_begin >= fp.size()) pl.shifted_begin = pl.size();
+  w.contact = contact_->localize(elements_, fp, w.e, w.pairs, w.view());
+  if (!w.contact) throw std::logic_error("Model: the contact model has no decomposed form");
+  w.contact->set_halo([this](std::initializer_list<std::vector<double>*> a) { halo(a); });
+  w.send_buf.resize(nr);
+  w.recv_buf.resize(nr);
+  w.open = true;
+}
+
+void Model::halo(std::initializer_list<std::vector<double>*> arrays) {
+  Window& w = win_;
+  const std::size_t na = arrays.size();
+  for (std::size_t r = 0; r < w.send.size(); ++r) {
+    std::vector<double>& sb = w.send_buf[r];
+    sb.resize(na * w.send[r].size());
+    std::size_t q = 0;
+    for (const std::vector<double>* a : arrays)
+      for (const std::uint32_t k : w.send[r]) sb[q++] = (*a)[k];
+    w.recv_buf[r].resize(na * w.recv[r].size());
+  }
+  comm_.exchange(w.send_buf, w.recv_buf);
+  for (std::size_t r = 0; r < w.recv.size(); ++r) {
+    const std::vector<double>& rb = w.recv_buf[r];
+    std::size_t q = 0;
+    for (std::vector<double>* a : arrays)
+      for (const std::uint32_t k : w.recv[r]) (*a)[k] = rb[q++];
+  }
+}
+
+void Model::close_window() {
+  Window& w = win_;
+  if (!w.open) return;
+  // 1. The owned blocks of what the dynamics changes, then every block on every rank.
+  const std::size_t lo = w.offsets[comm_.rank()];
+  std::vector<double*> full;
+  auto put = [&](const std::vector<double>& src, std::vector<double>& dst) {
+    for (std::size_t k = w.own_lo; k < w.own_hi; ++k) dst[lo + (k - w.own_lo)] = src[k];
+    full.push_back(dst.data());
+  };
+  for (Field f :
+       {Field::X, Field::Y, Field::Vx, Field::Vy, Field::Theta, Field::Omega, Field::Radius,
+        Field::IceArea, Field::Mass, Field::Inertia, Field::Fx, Field::Fy, Field::Torque})
+    put(w.e.field(f), elements_.field(f));
+  put(w.tau_ocean_x, tau_ocean_x_);
+  put(w.tau_ocean_y, tau_ocean_y_);
+  for (double* a : full) comm_.allgather_blocks(a, w.offsets);
+  // 2. The per-pair and per-bond state each rank is canonical for, into the full model.
+  std::vector<char> mine;
+  w.contact->pack_window(w.e, w.pairs, w.view(), mine);
+  std::vector<std::size_t> counts;
+  const std::vector<char> all = comm_.allgatherv(mine, &counts);
+  std::vector<std::vector<char>> packed(counts.size());
+  std::size_t at = 0;
+  for (std::size_t r = 0; r < counts.size(); ++r) {
+    packed[r].assign(all.begin() + at, all.begin() + at + counts[r]);
+    at += counts[r];
+  }
+  contact_->unpack_window(elements_, neighbors_->pairs(), packed);
+  w.contact.reset();
+  w.open = false;
 }
 
 void Model::kick_blocks(const KickArrays& all, double tau) {

@@ -4,24 +4,25 @@
 // elapsed model time, no files, no output schedule). Model::advance is the one place that
 // owns the order of one coupling step (ARCHITECTURE "One coupling step", STYLE rule 6).
 #include <cstdint>
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "contact/contact_model.hpp"
-#include "elements/packing.hpp"
 #include "contact/walls.hpp"
 #include "core/config.hpp"
-#include "core/state_bundle.hpp"
 #include "core/domain.hpp"
+#include "core/state_bundle.hpp"
 #include "elements/element_store.hpp"
+#include "elements/packing.hpp"
 #include "forcing/external_forces.hpp"
 #include "forcing/velocity_fields.hpp"
 #include "grid/grid.hpp"
-#include "remap/remap.hpp"
 #include "model/thermo_stage.hpp"
 #include "neighbors/neighbor_list.hpp"
 #include "parallel/comm.hpp"
+#include "remap/remap.hpp"
 
 namespace floes {
 
@@ -91,8 +92,14 @@ class Model {
   /// element, less than the gather they would need: every rank then does the whole sub-step
   /// and the ranks do not communicate during the dynamics at all.
   bool split_kicks() const {
-    return comm_.parallel() && (kick_kind_ == KickKind::Drag || kick_kind_ == KickKind::DragCoriolis);
+    return comm_.parallel() && !windowed_ &&
+           (kick_kind_ == KickKind::Drag || kick_kind_ == KickKind::DragCoriolis);
   }
+  /// True when the dynamics runs decomposed (parallel.dynamics = decomposed on several ranks,
+  /// with a hooke or hopkins contact model and no walls): between two neighbor rebuilds each
+  /// rank advances only the elements it owns, with ghost copies of their neighbours refreshed
+  /// point to point every sub-step (ARCHITECTURE "Parallelism").
+  bool decomposed() const { return windowed_; }
   /// Wall-clock time per stage since construction (or the last reset_stage_times()).
   const StageTimes& stage_times() const { return times_; }
   void reset_stage_times() { times_ = {}; }
@@ -146,10 +153,34 @@ class Model {
   bool slope_imported() const;
 
   void kick_blocks(const KickArrays& all, double tau);
+  // Parallel dynamics windows (model.cpp "Decomposed dynamics").
+  void open_window();
+  void close_window();
+  void halo(std::initializer_list<std::vector<double>*> arrays);
+  KickArrays window_kick_arrays();
   void gather_ocean_stress();
   void gather_velocities();
 
   Comm comm_;
+  // A rank's part of the dynamics between two neighbor rebuilds (decomposed runs only).
+  struct Window {
+    bool open = false;
+    std::vector<std::size_t> offsets;  // full element order: rank r owns [off[r], off[r+1])
+    ElementStore e;                    // owned and ghost elements, full order
+    PairList pairs;                    // full pairs with an owned element
+    std::vector<std::uint32_t> element_full, pair_full;
+    std::vector<std::uint8_t> owned;
+    std::size_t own_lo = 0, own_hi = 0;  // owned elements in the local order
+    std::unique_ptr<ContactModel> contact;
+    std::vector<double> uw, vw, fext_x, fext_y, coriolis, tau_ocean_x, tau_ocean_y;
+    std::vector<std::uint8_t> mobile;
+    std::vector<std::vector<std::uint32_t>> send, recv;  // halo plan: local indices per rank
+    std::vector<std::vector<double>> send_buf, recv_buf;
+    LocalView view() const { return {&element_full, &pair_full, &owned}; }
+  };
+  Window win_;
+  bool windowed_ = false;
+  std::vector<std::size_t> rebuild_perm_;  // of the last rebuild, for the owner-change count
   // Configuration resolved once (STYLE rule 2: kernels chosen at initialization).
   Grid grid_;
   Domain domain_;

@@ -261,6 +261,25 @@ const std::vector<std::size_t>& NeighborList::build(ElementStore& e, const Domai
   return perm_;
 }
 
+bool NeighborList::needs_rebuild(const ElementStore& e, const Domain& domain,
+                                 double step_displacement,
+                                 const std::vector<std::uint32_t>& full_index, std::size_t begin,
+                                 std::size_t end, const std::function<double(double)>& global_max) {
+  if (!built_) return true;
+  bound_ += step_displacement;
+  if (bound_ <= 0.5 * params_.skin) return false;
+  double worst = 0.0;
+  for (std::size_t k = begin; k < end; ++k) {
+    const std::uint32_t f = full_index[k];
+    double dx = e.x[k] - x0_[f], dy = e.y[k] - y0_[f];
+    if (domain.periodic_x) dx = domain.wrap_dx(dx);
+    if (domain.periodic_y) dy = domain.wrap_dy(dy);
+    worst = std::max(worst, dx * dx + dy * dy);
+  }
+  bound_ = std::sqrt(global_max(worst));
+  return bound_ > 0.5 * params_.skin;
+}
+
 double NeighborList::max_displacement2(const ElementStore& e, const Domain& domain) const {
   const std::size_t n = e.size();
   const double* x = e.x.data();

@@ -20,6 +20,7 @@
 //    the ElementStore through ElementStore::reorder and is returned to the caller.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -54,6 +55,14 @@ class NeighborList {
   /// bounds are summed and the exact test runs only once their sum exceeds skin / 2.
   bool needs_rebuild(const ElementStore& elements, const Domain& domain,
                      double step_displacement);
+
+  /// The same decision in a parallel window: `local` holds this rank's elements (full index
+  /// full_index[k] of local element k), [begin, end) are the ones it owns, step_displacement
+  /// is already the maximum over the ranks and global_max(v) returns the maximum of v over
+  /// the ranks. Every rank gets the serial answer.
+  bool needs_rebuild(const ElementStore& local, const Domain& domain, double step_displacement,
+                     const std::vector<std::uint32_t>& full_index, std::size_t begin,
+                     std::size_t end, const std::function<double(double)>& global_max);
 
   const PairList& pairs() const { return pairs_; }
   const NeighborParams& params() const { return params_; }

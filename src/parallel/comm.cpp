@@ -201,6 +201,32 @@ void Comm::allgatherv_bytes(const void* data, std::size_t bytes, std::vector<cha
         "MPI_Allgatherv");
 }
 
+void Comm::exchange(const std::vector<std::vector<double>>& send,
+                    std::vector<std::vector<double>>& recv) const {
+  if (send.size() != static_cast<std::size_t>(size_) || recv.size() != send.size())
+    throw Error("parallel: exchange needs one send and one receive buffer per rank");
+  if (!impl_) return;
+  std::vector<MPI_Request> req;
+  req.reserve(2 * size_);
+  for (int r = 0; r < size_; ++r) {
+    if (r == rank_ || recv[r].empty()) continue;
+    req.emplace_back();
+    check(MPI_Irecv(recv[r].data(), checked_int(recv[r].size(), "exchange"), MPI_DOUBLE, r, 71,
+                    impl_->comm, &req.back()),
+          "MPI_Irecv");
+  }
+  for (int r = 0; r < size_; ++r) {
+    if (r == rank_ || send[r].empty()) continue;
+    req.emplace_back();
+    check(MPI_Isend(send[r].data(), checked_int(send[r].size(), "exchange"), MPI_DOUBLE, r, 71,
+                    impl_->comm, &req.back()),
+          "MPI_Isend");
+  }
+  if (!req.empty())
+    check(MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE),
+          "MPI_Waitall");
+}
+
 void Comm::alltoallv_bytes(const std::vector<std::vector<char>>& send,
                            std::vector<std::vector<char>>& recv) const {
   if (send.size() != static_cast<std::size_t>(size_)) {
@@ -283,6 +309,12 @@ void Comm::allgatherv_bytes(const void* data, std::size_t bytes, std::vector<cha
   out.assign(static_cast<const char*>(data), static_cast<const char*>(data) + bytes);
   counts.assign(1, bytes);
   (void)checked_int;
+}
+
+void Comm::exchange(const std::vector<std::vector<double>>& send,
+                    std::vector<std::vector<double>>& recv) const {
+  if (send.size() != 1 || recv.size() != 1)
+    throw Error("parallel: exchange needs one send and one receive buffer per rank");
 }
 
 void Comm::alltoallv_bytes(const std::vector<std::vector<char>>& send,

@@ -101,6 +101,13 @@ class Comm {
     return out;
   }
 
+  /// Point-to-point exchange of doubles whose counts both sides know (a halo exchange with a
+  /// plan): send[r] goes to rank r, recv[r] (already sized) is filled with what rank r sent
+  /// here. Ranks with empty buffers in both directions exchange no message. Serial: nothing
+  /// (a rank does not send to itself; send[0] and recv[0] must be empty).
+  void exchange(const std::vector<std::vector<double>>& send,
+                std::vector<std::vector<double>>& recv) const;
+
   /// Root's v (length and values) on every rank.
   template <class T>
   void broadcast(std::vector<T>& v, int from = 0) const {

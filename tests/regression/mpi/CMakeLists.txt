@@ -29,7 +29,7 @@ if(FLOES_WITH_MPI AND TARGET MPI::MPI_CXX AND MPIEXEC_EXECUTABLE)
   add_floes_script_test(mpi_r2_bonded
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_r2.sh" "$<TARGET_FILE:floes>"
             "${MPIEXEC_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/configs/default.yaml"
-            200 0 0 100 "1 hour"
+            80 0 0 100 "1 hour"
             --set "packing.radius=20 km" --set "run.duration=2 hour"
             --set "io.history.interval=1 hour" --set restart.at_end=true
             --set dynamics.skin_fraction=0.02

@@ -95,8 +95,8 @@ TEST(StateMpi, BondedHopkinsEveryStep) {
   // Bonds breaking, ridging, drag and Coriolis: the default scene coarsened and shortened.
   side_by_side(
       FLOES_SOURCE_DIR "/configs/default.yaml",
-      {"packing.radius=20 km", "run.coupling_interval=10 min", "dynamics.skin_fraction=0.02"}, 9,
-      100);
+      {"packing.radius=20 km", "run.coupling_interval=10 min", "dynamics.skin_fraction=0.02"}, 18,
+      40);
 }
 
 TEST(StateMpi, ThermodynamicsCreationRemovalEveryStep) {
