@@ -21,10 +21,10 @@ namespace floes {
 namespace {
 
 struct KickConsts {
-  double cw, sw;     // cos θ_w, sin θ_w
-  double rho_c;      // ρ_w C_w, kg m-3
-  double inv_tau;    // 1/τ, s-1
-  double tau;        // s
+  double cw, sw;   // cos θ_w, sin θ_w
+  double rho_c;    // ρ_w C_w, kg m-3
+  double inv_tau;  // 1/τ, s-1
+  double tau;      // s
 };
 
 KickConsts kick_consts(const OceanDragParams& ocean, double tau) {
@@ -121,8 +121,8 @@ void newton_all(const KickConsts& q, const KickArrays& k) {
 //   c = (α + iβ) u_w − (α v0 + F) = α Δ0 + β J u_w − F,   Δ0 = u_w − v0     (N).
 // Its modulus gives one equation for s ≥ 0 (|D(s)|² = (γ s + p)² + e²):
 //   P(s) = s² [(γ s + p)² + e²] − |c|² = 0,   p = α cos θ + β sin θ,  e = α sin θ − β cos θ,
-// a quartic with P(0) = −|c|² ≤ 0 that increases and is convex for s > 0 when p ≥ 0 (any
-// |θ_w| < 90° with |f τ tan θ_w| < 1), so its positive root is unique. Then
+// a quartic with P(0) = −|c|² ≤ 0 that increases and is convex for s > 0 when p ≥ 0
+// (|θ_w| < 90° and f τ tan θ_w > −1), so its positive root is unique. Then
 //   Δ = c / D(s),  D(s) = (α + γ s cos θ) + i (β + γ s sin θ),   v = u_w − Δ,
 // evaluated as v = v0 + (F − iβ v0 + γ s e^{iθ} Δ0) / D(s) (no cancellation when v ≈ v0).
 // Start: |D(s)| ≤ |α + iβ| + γ s (triangle inequality), so the root of γ s² + a s = |c|,
@@ -147,21 +147,21 @@ template <bool kCoriolis, bool kStress>
     const double* __restrict fy, const double* __restrict fxe, const double* __restrict fye,
     const double* __restrict torque, const double* __restrict uw, const double* __restrict vw,
     const double* __restrict cor, const std::uint8_t* __restrict mobile, double* __restrict vx,
-    double* __restrict vy, double* __restrict omega, double* __restrict stx,
-    double* __restrict sty, double* __restrict save) {
+    double* __restrict vy, double* __restrict omega, double* __restrict stx, double* __restrict sty,
+    double* __restrict save) {
   const double cw = q.cw, sw = q.sw, rho_c = q.rho_c, inv_tau = q.inv_tau, tau = q.tau;
   const double wrho = stress_weight * rho_c;
   std::int64_t nredo = 0;  // 64-bit, as the lanes of doubles
   for (std::size_t j = 0; j < nb; ++j) {
     const double m = mass[j];
-    const double al = m * inv_tau;                     // α, kg s-1
-    const double be = kCoriolis ? m * cor[j] : 0.0;    // β, kg s-1
-    const double ga = rho_c * area[j];                 // γ, kg m-1
+    const double al = m * inv_tau;                   // α, kg s-1
+    const double be = kCoriolis ? m * cor[j] : 0.0;  // β, kg s-1
+    const double ga = rho_c * area[j];               // γ, kg m-1
     const double vx0 = vx[j], vy0 = vy[j];
     const double ux = uw[j], uy = vw[j];
-    const double d0x = ux - vx0, d0y = uy - vy0;      // Δ0 = u_w − v0, m s-1
+    const double d0x = ux - vx0, d0y = uy - vy0;  // Δ0 = u_w − v0, m s-1
     const double Fx = fx[j] + fxe[j], Fy = fy[j] + fye[j];
-    const double cx = (al * d0x - be * uy) - Fx;       // c = α Δ0 + β J u_w − F, N
+    const double cx = (al * d0x - be * uy) - Fx;  // c = α Δ0 + β J u_w − F, N
     const double cy = (al * d0y + be * ux) - Fy;
     const double c2 = cx * cx + cy * cy;
     const double p = al * cw + be * sw;
@@ -175,7 +175,7 @@ template <bool kCoriolis, bool kStress>
 #pragma GCC unroll 4
     for (int it = 0; it < kHalleySteps; ++it) {
       const double w = ga * s + p;
-      const double g = w * w + e2;                               // |D(s)|²
+      const double g = w * w + e2;  // |D(s)|²
       const double s2 = s * s;
       const double P0 = s2 * g - c2;
       const double P1 = 2.0 * s * (g + ga * s * w);
@@ -187,18 +187,17 @@ template <bool kCoriolis, bool kStress>
     // v − v0 = (F − iβ v0 + γ s e^{iθ} Δ0) / D(s): the change of the kick, without the
     // cancellation of u_w − Δ when the ice moves with the current or barely changes.
     const double gs = ga * s;
-    const double dr = al + gs * cw, di = be + gs * sw;           // D(s)
+    const double dr = al + gs * cw, di = be + gs * sw;  // D(s)
     const double inv_g = 1.0 / (dr * dr + di * di);
     const double nx = (Fx + be * vy0) + gs * (cw * d0x - sw * d0y);
     const double ny = (Fy - be * vx0) + gs * (sw * d0x + cw * d0y);
-    const double kx = (nx * dr + ny * di) * inv_g;               // v − v0, m s-1
+    const double kx = (nx * dr + ny * di) * inv_g;  // v − v0, m s-1
     const double ky = (ny * dr - nx * di) * inv_g;
-    const double dx = d0x - kx, dy = d0y - ky;                   // Δ at the new velocity
+    const double dx = d0x - kx, dy = d0y - ky;  // Δ at the new velocity
     const double mob = mobile[j];
     const bool fixed = mobile[j] == 0;
-    const bool ok = ((std::fabs(step) <= kAcceptStep * s) & (p >= 0.0) &
-                     ((den > 0.0) | (c2 == 0.0))) |
-                    fixed;
+    const bool ok =
+        ((std::fabs(step) <= kAcceptStep * s) & (p >= 0.0) & ((den > 0.0) | (c2 == 0.0))) | fixed;
     const double nvx = mob * (vx0 + kx), nvy = mob * (vy0 + ky);
     // Unconditional stores (a select between the new and the old value would become a
     // conditional store, which does not vectorise); the fallback restores the old values.
@@ -280,22 +279,34 @@ void half_kick_newton(KickKind kind, const OceanDragParams& ocean, const KickArr
                       double tau) {
   const KickConsts q = kick_consts(ocean, tau);
   switch (kind) {
-    case KickKind::Explicit: newton_all<false, false>(q, a); break;
-    case KickKind::Drag: newton_all<true, false>(q, a); break;
-    case KickKind::Coriolis: newton_all<false, true>(q, a); break;
-    case KickKind::DragCoriolis: newton_all<true, true>(q, a); break;
+    case KickKind::Explicit:
+      newton_all<false, false>(q, a);
+      break;
+    case KickKind::Drag:
+      newton_all<true, false>(q, a);
+      break;
+    case KickKind::Coriolis:
+      newton_all<false, true>(q, a);
+      break;
+    case KickKind::DragCoriolis:
+      newton_all<true, true>(q, a);
+      break;
   }
 }
 
-void half_kick_quartic(KickKind kind, const OceanDragParams& ocean, const KickArrays& a,
-                       double tau, Isa isa, std::size_t* fallbacks) {
+void half_kick_quartic(KickKind kind, const OceanDragParams& ocean, const KickArrays& a, double tau,
+                       Isa isa, std::size_t* fallbacks) {
   if (!isa_supported(isa)) isa = Isa::Baseline;
   const KickConsts q = kick_consts(ocean, tau);
   const bool stress = a.stress_x != nullptr;
   std::size_t nf = 0;
   switch (kind) {
-    case KickKind::Explicit: newton_all<false, false>(q, a); break;
-    case KickKind::Coriolis: newton_all<false, true>(q, a); break;
+    case KickKind::Explicit:
+      newton_all<false, false>(q, a);
+      break;
+    case KickKind::Coriolis:
+      newton_all<false, true>(q, a);
+      break;
     case KickKind::Drag:
       nf = stress ? quartic_at<false, true>(isa, q, a) : quartic_at<false, false>(isa, q, a);
       break;

@@ -52,8 +52,8 @@ int main(int argc, char** argv) {
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   const double pi = 3.14159265358979323846, r = 25e3;
 
-  std::vector<double> mass(n), inertia(n), area(n), fx(n), fy(n), fxe(n), fye(n), torque(n),
-      uw(n), vw(n), cor(n, coriolis_parameter(80.0)), vx(n), vy(n), omega(n), sx(n), sy(n);
+  std::vector<double> mass(n), inertia(n), area(n), fx(n), fy(n), fxe(n), fye(n), torque(n), uw(n),
+      vw(n), cor(n, coriolis_parameter(80.0)), vx(n), vy(n), omega(n), sx(n), sy(n);
   std::vector<std::uint8_t> mobile(n);
   for (std::size_t i = 0; i < n; ++i) {
     const bool fixed = u01(rng) < 0.1;
@@ -82,9 +82,10 @@ int main(int argc, char** argv) {
   }
   OceanDragParams ocean;
   ocean.turning_angle = theta;
-  KickArrays k{n,         mass.data(), inertia.data(), area.data(), fx.data(),  fy.data(),
-               fxe.data(), fye.data(), torque.data(),  uw.data(),   vw.data(),  cor.data(),
-               mobile.data(), vx.data(), vy.data(),    omega.data()};
+  KickArrays k{n,           mass.data(), inertia.data(), area.data(),   fx.data(),
+               fy.data(),   fxe.data(),  fye.data(),     torque.data(), uw.data(),
+               vw.data(),   cor.data(),  mobile.data(),  vx.data(),     vy.data(),
+               omega.data()};
   k.stress_x = sx.data();
   k.stress_y = sy.data();
   k.stress_weight = 0.5;
@@ -135,9 +136,10 @@ int main(int argc, char** argv) {
       std::printf("  %-18s %7.2f ns per element-kick  (%.2fx newton)\n", s.name.c_str(), m,
                   base / m);
     }
-    std::printf("  quartic fallbacks to newton: %zu of %zu; max |vx quartic - vx newton| / "
-                "(|vx| + |u_w|): %.1e\n",
-                fallbacks, n, max_diff);
+    std::printf(
+        "  quartic fallbacks to newton: %zu of %zu; max |vx quartic - vx newton| / "
+        "(|vx| + |u_w|): %.1e\n",
+        fallbacks, n, max_diff);
     std::copy(vx0.begin(), vx0.end(), vx.begin());
     std::copy(vy0.begin(), vy0.end(), vy.begin());
     std::copy(om0.begin(), om0.end(), omega.begin());

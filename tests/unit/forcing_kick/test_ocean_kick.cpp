@@ -51,10 +51,9 @@ struct Batch {
     sy.push_back(0.0);
   }
   KickArrays arrays(double weight) {
-    KickArrays k{size(),      mass.data(),  inertia.data(), area.data(),  fx.data(),
-                 fy.data(),   fxe.data(),   fye.data(),     torque.data(), uw.data(),
-                 vw.data(),   cor.data(),   mobile.data(),  vx.data(),    vy.data(),
-                 omega.data()};
+    KickArrays k{size(),        mass.data(), inertia.data(), area.data(), fx.data(), fy.data(),
+                 fxe.data(),    fye.data(),  torque.data(),  uw.data(),   vw.data(), cor.data(),
+                 mobile.data(), vx.data(),   vy.data(),      omega.data()};
     k.stress_x = sx.data();
     k.stress_y = sy.data();
     k.stress_weight = weight;
@@ -173,18 +172,16 @@ TEST(OceanKick, QuarticSolvesTheImplicitEquationToRoundOff) {
         const long double ddx = b0.uw[i] - rx, ddy = b0.vw[i] - ry;
         const double scale =
             static_cast<double>(std::hypot(rx, ry) + std::hypot(ddx, ddy)) + 1e-300;
-        const double en =
-            static_cast<double>(std::hypot(bn.vx[i] - rx, bn.vy[i] - ry)) / scale;
-        const double eo =
-            static_cast<double>(std::hypot(bo.vx[i] - rx, bo.vy[i] - ry)) / scale;
+        const double en = static_cast<double>(std::hypot(bn.vx[i] - rx, bn.vy[i] - ry)) / scale;
+        const double eo = static_cast<double>(std::hypot(bo.vx[i] - rx, bo.vy[i] - ry)) / scale;
         worst_new = std::max(worst_new, en);
         worst_old = std::max(worst_old, eo);
         EXPECT_LE(en, 1e-12) << "element " << i << " theta " << theta_deg << " dt " << dt;
         if (b0.mobile[i]) {
           const double r = relative_residual(b0, i, tau, ocean.turning_angle, bn.vx[i], bn.vy[i]);
           worst_res = std::max(worst_res, r);
-          worst_res_old = std::max(
-              worst_res_old, relative_residual(b0, i, tau, ocean.turning_angle, bo.vx[i], bo.vy[i]));
+          worst_res_old = std::max(worst_res_old, relative_residual(b0, i, tau, ocean.turning_angle,
+                                                                    bo.vx[i], bo.vy[i]));
           EXPECT_LE(r, 1e-12) << "element " << i;
         } else {
           EXPECT_EQ(bn.vx[i], 0.0);
@@ -208,9 +205,10 @@ TEST(OceanKick, QuarticSolvesTheImplicitEquationToRoundOff) {
       elements += b0.size();
     }
   }
-  std::printf("%zu element-kicks: max |v - v_ref| / (|v_ref| + |u_w - v_ref|): quartic %.2e, "
-              "Newton %.2e; max relative residual: quartic %.2e, Newton %.2e; stress %.2e\n",
-              elements, worst_new, worst_old, worst_res, worst_res_old, worst_stress);
+  std::printf(
+      "%zu element-kicks: max |v - v_ref| / (|v_ref| + |u_w - v_ref|): quartic %.2e, "
+      "Newton %.2e; max relative residual: quartic %.2e, Newton %.2e; stress %.2e\n",
+      elements, worst_new, worst_old, worst_res, worst_res_old, worst_stress);
 }
 
 TEST(OceanKick, EveryInstructionSetLevelGivesTheSameBits) {
