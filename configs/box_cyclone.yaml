@@ -18,8 +18,11 @@
 #
 # What to look at: sispeed, sidivvel and siconc on the 8 km history grid after 1 and 2
 # days (the convergence ahead of the cyclone track and the leads behind it), and the wall
-# reactions. The work-precision of this case (reference = finest converged run) is left
-# for when the converged reference exists.
+# reactions. Deformation statistics of the 6-hourly records (strain-rate invariants of
+# siu, siv; mean total deformation, LKF area fraction above 0.1 day-1, PDF tail exponent):
+#   scripts/deformation_stats.py history output/box_cyclone/floes_history.nc [--record N]
+# Work-precision against the finest run (element radius and cfl sweeps, errors of siconc,
+# sivol and of the deformation statistics): docs/results/wp_README.md, D10.
 run:
   name: "D10 box test with a moving cyclone (Mehlmann et al. 2021)"
   duration: 2 day

@@ -44,7 +44,7 @@ StrainRateFields strain_rate_invariants(const DeformationGrid& grid, const std::
 
 struct DeformationStatsParams {
   double lkf_threshold = 0.1 / 86400.0;  // eps_lkf, s-1 (0.1 day-1)
-  double tail_min = 0.1 / 86400.0;       // eps_min of the power-law tail, s-1 (0.1 day-1)
+  double tail_min = 0.02 / 86400.0;      // eps_min of the power-law tail, s-1 (0.02 day-1)
 };
 
 struct DeformationStats {

@@ -27,11 +27,23 @@
 //                                       and sithick on the scene's ocean cells vs the finest run
 //                                       (r = 17.7 km, cfl 0.15); wall and CPU time.
 //                                       Single runs (~15 CPU-min at --days 4).
-//   wp_bench box_cyclone                D10 (configs/box_cyclone.yaml) through the Model, 2
+//   wp_bench box_cyclone [--only radius|cfl|spread] [--dump DIR]
+//                                       D10 (configs/box_cyclone.yaml) through the Model, 2
 //                                       days: element radius 8 -> 2.83 km at cfl 0.15, and
-//                                       cfl 0.5 -> 0.02 at r = 8 km; errors: relative L2 of
+//                                       cfl 0.5 -> 0.01 at r = 8 km; errors: relative L2 of
 //                                       siconc, sivol and the ice speed on the 8 km grid vs the
-//                                       finest run of each sweep. Single runs (minutes).
+//                                       finest run of each sweep, and of the deformation
+//                                       statistics (src/io/deformation.hpp) of the 4 six-hour
+//                                       means of the ice velocity of day 2 (as the history's
+//                                       siu, siv): mean total deformation, LKF area fraction
+//                                       (> 0.1 day-1), PDF tail exponent (>= 0.02 day-1), and
+//                                       the relative L2 of the total-deformation field. --dump
+//                                       writes each run's D, S, eps fields (day-1) to
+//                                       DIR/d10_<sweep>_r<r>_cfl<cfl>_m<member>.csv. And the
+//                                       spread of runs differing only by a 1e-6 perturbation
+//                                       of the initial thickness (r = 8, 4, 2.83 km at cfl 0.15
+//                                       and r = 8 km at cfl 0.01, 2 members each vs the
+//                                       unperturbed run). Single runs (~9 minutes).
 //
 // CSV goes to stdout; progress to stderr.
 #include <algorithm>
@@ -42,6 +54,7 @@
 #include <ctime>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -49,6 +62,7 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "driver/run_loop.hpp"
+#include "io/deformation.hpp"
 #include "model/model.hpp"
 #include "thermo/column.hpp"
 
@@ -380,32 +394,52 @@ void stefan(int repeat) {
 
 // The lattice of scripts/wp_box_cyclone_elements.py: equal discs of radius r on a hexagonal
 // lattice centred in the L x L box, h = 0.3 + 0.005 (sin(0.06 x) + sin(0.03 y)), x, y in km.
-std::string box_cyclone_file(double r) {
+// Member m > 0 of the spread ensemble: h (1 + 1e-6 sin(k + m)) for element k (a perturbation
+// of ~0.3 micrometres, far below any physical uncertainty).
+std::string box_cyclone_file(double r, int member = 0) {
   const double L = 512e3, dy = std::sqrt(3.0) * r;
   const int nrows = static_cast<int>(std::floor((L - 2 * r) / dy)) + 1;
   const int ncol = static_cast<int>(std::floor((L - 2 * r) / (2 * r))) + 1;
   const double y0 = 0.5 * (L - (nrows - 1) * dy), x0 = 0.5 * (L - (ncol - 1) * 2 * r);
   std::string rows = "x y r thickness\n";
   char line[160];
+  long count = 0;
   for (int k = 0; k < nrows; ++k) {
     const double y = y0 + k * dy;
     for (int c = 0; c < ncol; ++c) {
       const double x = x0 + c * 2 * r + (k % 2 ? r : 0.0);
       if (x > L - r + 1e-9) continue;
-      const double h = 0.3 + 0.005 * (std::sin(0.06 * x / 1e3) + std::sin(0.03 * y / 1e3));
+      double h = 0.3 + 0.005 * (std::sin(0.06 * x / 1e3) + std::sin(0.03 * y / 1e3));
+      if (member > 0) h *= 1.0 + 1e-6 * std::sin(static_cast<double>(count + member));
+      ++count;
       std::snprintf(line, sizeof line, "%.3f %.3f %.17g %.9f\n", x, y, r, h);
       rows += line;
     }
   }
-  return write_file("box_cyclone_r" + std::to_string(static_cast<int>(r)) + ".txt", rows);
+  return write_file("box_cyclone_r" + std::to_string(static_cast<int>(r)) + "_m" +
+                        std::to_string(member) + ".txt",
+                    rows);
 }
 
 struct BoxFields {
   std::vector<double> conc, vol, speed;  // on the 8 km grid: 1, m (volume / cell area), m s-1
+  StrainRateFields strain;  // the kBoxWindows 6-hour means of day 2 one after the other, s-1
+  DeformationStats stats;   // of all kBoxWindows x 4096 cells together
 };
 
-BoxFields box_cyclone_run(double r, double cfl, double& wall, long& substeps, std::size_t& n,
-                          double& esteps) {
+// The deformation statistics are those of the 6-hourly history records of day 2 (the
+// scene's io.history.interval): the ice velocity averaged over each 6 hours, weighted by the
+// concentration as the history's siu, siv, u_mean = sum_k c_k u_k / sum_k c_k over the
+// hourly coupling steps k of the window (cells with ice in none of them have no velocity);
+// the strain rates of each of the 4 records, and the statistics of their cells together.
+// The instantaneous velocity of the frictional pack fluctuates at the element scale (the
+// ice-speed column) and its gradients more so.
+constexpr int kBoxWindowHours = 6;
+constexpr int kBoxWindows = 4;  // hours 24-30, 30-36, 36-42, 42-48
+const DeformationGrid kBoxGrid{64, 64, 8e3, 8e3};
+
+BoxFields box_cyclone_run(double r, double cfl, int member, double& wall, long& substeps,
+                          std::size_t& n, double& esteps) {
   char yaml[2048];
   std::snprintf(yaml, sizeof yaml,
                 "grid: {nx: 64, ny: 64, dx: 8 km, dy: 8 km}\n"
@@ -418,16 +452,51 @@ BoxFields box_cyclone_run(double r, double cfl, double& wall, long& substeps, st
                 "convergence_angle: 72}, ocean: {kind: gyre, gyre_speed: 0.01}}\n"
                 "dynamics: {coriolis: f_plane, latitude: 90, tilt: none, cfl: %.17g}\n"
                 "contact: {model: hooke, hooke: {kn: 1e7, damping_ratio: 0.5, mu: 0.5}}\n",
-                box_cyclone_file(r).c_str(), cfl);
+                box_cyclone_file(r, member).c_str(), cfl);
   Model m(make_config(yaml));
+  const std::size_t ncell = static_cast<std::size_t>(kBoxGrid.nx) * kBoxGrid.ny;
+  std::vector<double> su(ncell, 0.0), sv(ncell, 0.0), sc(ncell, 0.0);
+  BoxFields f;
+  double diag_s = 0;  // time spent on the means and strain rates (not counted in the wall time)
   wall = seconds_of([&] {
-    for (int k = 0; k < 48; ++k) m.advance(3600.0);
+    for (int k = 0; k < 48; ++k) {
+      m.advance(3600.0);
+      if (k < 48 - kBoxWindows * kBoxWindowHours) continue;
+      diag_s += seconds_of([&] {
+        const GridIceState& g = m.grid_ice();
+        if (g.concentration.size() != ncell || g.u.size() != ncell || g.v.size() != ncell)
+          throw Error("wp_bench box_cyclone: the gridded ice state has " +
+                      std::to_string(g.u.size()) + " cells, expected " + std::to_string(ncell));
+        for (std::size_t c = 0; c < ncell; ++c) {
+          const double a = g.concentration[c];
+          if (!(a > 0.0) || !std::isfinite(g.u[c]) || !std::isfinite(g.v[c])) continue;
+          su[c] += a * g.u[c];
+          sv[c] += a * g.v[c];
+          sc[c] += a;
+        }
+        if ((k + 1) % kBoxWindowHours != 0) return;
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        for (std::size_t c = 0; c < ncell; ++c) {
+          su[c] = sc[c] > 0 ? su[c] / sc[c] : nan;
+          sv[c] = sc[c] > 0 ? sv[c] / sc[c] : nan;
+        }
+        const StrainRateFields w = strain_rate_invariants(kBoxGrid, su, sv);
+        f.strain.divergence.insert(f.strain.divergence.end(), w.divergence.begin(),
+                                   w.divergence.end());
+        f.strain.shear.insert(f.strain.shear.end(), w.shear.begin(), w.shear.end());
+        f.strain.total.insert(f.strain.total.end(), w.total.begin(), w.total.end());
+        su.assign(ncell, 0.0);
+        sv.assign(ncell, 0.0);
+        sc.assign(ncell, 0.0);
+      });
+    }
   });
+  wall -= diag_s;
+  f.stats = deformation_statistics(f.strain, DeformationStatsParams{});
   substeps = m.stats().substeps;
   esteps = m.stats().element_substeps;
   n = m.elements().size();
   const GridIceState& g = m.grid_ice();
-  BoxFields f;
   const std::size_t nc = g.concentration.size();
   for (std::size_t c = 0; c < nc; ++c) {
     f.conc.push_back(g.concentration[c]);
@@ -447,36 +516,109 @@ double rel_l2(const std::vector<double>& a, const std::vector<double>& ref) {
   return std::sqrt(num / den);
 }
 
-void box_cyclone(int /*repeat*/) {
+// Relative L2 over the cells defined in both fields.
+double rel_l2_defined(const std::vector<double>& a, const std::vector<double>& ref) {
+  double num = 0, den = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!std::isfinite(a[i]) || !std::isfinite(ref[i])) continue;
+    num += (a[i] - ref[i]) * (a[i] - ref[i]);
+    den += ref[i] * ref[i];
+  }
+  return den > 0 ? std::sqrt(num / den) : std::numeric_limits<double>::quiet_NaN();
+}
+
+double rel_diff(double a, double ref) { return std::fabs(a - ref) / std::fabs(ref); }
+
+void dump_strain(const std::string& dir, const std::string& name, double r, double cfl,
+                 int member, const StrainRateFields& f) {
+  char path[512];
+  std::snprintf(path, sizeof path, "%s/d10_%s_r%d_cfl%g_m%d.csv", dir.c_str(), name.c_str(),
+                static_cast<int>(r), cfl, member);
+  std::FILE* out = std::fopen(path, "w");
+  if (!out) throw Error(std::string("wp_bench: cannot write ") + path + " (--dump DIR must exist)");
+  std::fprintf(out, "record_end_h,i,j,divergence_per_day,shear_per_day,total_per_day\n");
+  const std::size_t ncell = static_cast<std::size_t>(kBoxGrid.nx) * kBoxGrid.ny;
+  for (std::size_t c = 0; c < f.total.size(); ++c) {
+    if (!std::isfinite(f.total[c])) continue;
+    const std::size_t rec = c / ncell, cell = c % ncell;
+    std::fprintf(out, "%d,%zu,%zu,%.9e,%.9e,%.9e\n",
+                 48 - (kBoxWindows - 1 - static_cast<int>(rec)) * kBoxWindowHours,
+                 cell % kBoxGrid.nx, cell / kBoxGrid.nx, 86400 * f.divergence[c],
+                 86400 * f.shear[c], 86400 * f.total[c]);
+  }
+  std::fclose(out);
+}
+
+void box_cyclone(const std::string& only, const std::string& dump) {
   // Element-size sweep at cfl 0.15 (reference: the finest, r = 2.83 km), then a cfl sweep
-  // at r = 8 km (reference: cfl 0.02). Single runs (each is seconds to minutes).
+  // at r = 8 km (reference: cfl 0.01), then the spread of runs that differ only by a 1e-6
+  // relative perturbation of the initial thickness (members 1, 2 against member 0) at
+  // r = 8, 4 and 2.83 km (cfl 0.15) and at the cfl reference: the sensitivity floor below
+  // which a difference means nothing.
+  // Single runs (each is seconds to a minute).
   std::printf(
-      "case,radius_m,cfl,elements,substeps,siconc_rel_l2,sivol_rel_l2,sispeed_rel_l2,"
-      "wall_s,element_steps_per_s\n");
+      "case,radius_m,cfl,member,elements,substeps,siconc_rel_l2,sivol_rel_l2,sispeed_rel_l2,"
+      "wall_s,element_steps_per_s,"
+      "def_cells,def_mean_per_day,def_mean_div_per_day,def_mean_shear_per_day,lkf_fraction,"
+      "tail_cells,tail_exponent,def_mean_rel_err,lkf_fraction_rel_err,tail_exponent_rel_err,"
+      "def_total_rel_l2\n");
+  struct Case {
+    double r, cfl;
+    int member;
+  };
   struct Row {
-    double r, cfl, wall, esteps;
+    Case k;
+    double wall, esteps;
     long sub;
     std::size_t n;
     BoxFields f;
   };
-  auto sweep = [&](const char* name, const std::vector<std::pair<double, double>>& cases) {
+  auto sweep = [&](const char* name, const std::vector<Case>& cases) {
     std::vector<Row> rows;
-    for (const auto& [r, cfl] : cases) {
-      Row row{r, cfl, 0, 0, 0, 0, {}};
-      row.f = box_cyclone_run(r, cfl, row.wall, row.sub, row.n, row.esteps);
-      std::fprintf(stderr, "%s r %g cfl %g: %zu elements, %.1f s\n", name, r, cfl, row.n, row.wall);
+    for (const Case& k : cases) {
+      Row row{k, 0, 0, 0, 0, {}};
+      row.f = box_cyclone_run(k.r, k.cfl, k.member, row.wall, row.sub, row.n, row.esteps);
+      std::fprintf(stderr, "%s r %g cfl %g member %d: %zu elements, %.1f s, <eps> %.4f day-1, "
+                   "LKF %.3f, alpha %.3f\n", name, k.r, k.cfl, k.member, row.n, row.wall,
+                   86400 * row.f.stats.mean_total, row.f.stats.lkf_fraction,
+                   row.f.stats.tail_exponent);
+      if (!dump.empty()) dump_strain(dump, name, k.r, k.cfl, k.member, row.f.strain);
       rows.push_back(std::move(row));
     }
     const BoxFields& ref = rows.back().f;  // the last case is the reference
     for (const Row& row : rows) {
-      std::printf("%s,%g,%g,%zu,%ld,%.6e,%.6e,%.6e,%.6e,%.6e\n", name, row.r, row.cfl, row.n,
-                  row.sub, rel_l2(row.f.conc, ref.conc), rel_l2(row.f.vol, ref.vol),
-                  rel_l2(row.f.speed, ref.speed), row.wall, row.esteps / row.wall);
+      const DeformationStats& d = row.f.stats;
+      std::printf("%s,%g,%g,%d,%zu,%ld,%.6e,%.6e,%.6e,%.6e,%.6e,%zu,%.6e,%.6e,%.6e,%.6e,%zu,%.6e,"
+                  "%.6e,%.6e,%.6e,%.6e\n",
+                  name, row.k.r, row.k.cfl, row.k.member, row.n, row.sub, rel_l2(row.f.conc, ref.conc),
+                  rel_l2(row.f.vol, ref.vol), rel_l2(row.f.speed, ref.speed), row.wall,
+                  row.esteps / row.wall, d.cells, 86400 * d.mean_total, 86400 * d.mean_divergence,
+                  86400 * d.mean_shear, d.lkf_fraction, d.tail_cells, d.tail_exponent,
+                  rel_diff(d.mean_total, ref.stats.mean_total),
+                  rel_diff(d.lkf_fraction, ref.stats.lkf_fraction),
+                  rel_diff(d.tail_exponent, ref.stats.tail_exponent),
+                  rel_l2_defined(row.f.strain.total, ref.strain.total));
     }
     std::fflush(stdout);
   };
-  sweep("box_cyclone_radius", {{8000, 0.15}, {5657, 0.15}, {4000, 0.15}, {2828, 0.15}});
-  sweep("box_cyclone_cfl", {{8000, 0.5}, {8000, 0.3}, {8000, 0.15}, {8000, 0.05}, {8000, 0.02}});
+  if (only.empty() || only == "radius")
+    sweep("box_cyclone_radius",
+          {{8000, 0.15, 0}, {5657, 0.15, 0}, {4000, 0.15, 0}, {2828, 0.15, 0}});
+  if (only.empty() || only == "cfl")
+    sweep("box_cyclone_cfl", {{8000, 0.5, 0},
+                              {8000, 0.3, 0},
+                              {8000, 0.15, 0},
+                              {8000, 0.05, 0},
+                              {8000, 0.02, 0},
+                              {8000, 0.01, 0}});
+  if (only.empty() || only == "spread") {
+    for (const auto& [r, cfl] : std::vector<std::pair<double, double>>{
+             {8000, 0.15}, {4000, 0.15}, {2828, 0.15}, {8000, 0.01}}) {
+      char name[96];
+      std::snprintf(name, sizeof name, "box_cyclone_spread_r%d_cfl%g", static_cast<int>(r), cfl);
+      sweep(name, {{r, cfl, 1}, {r, cfl, 2}, {r, cfl, 0}});
+    }
+  }
 }
 
 // ---- D4 bonded pair through the Model ---------------------------------------------------
@@ -681,14 +823,15 @@ void arctic_basin(const std::string& config, double days, const std::string& onl
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: wp_bench free_drift|two_discs|stefan|bonded_pair|box_cyclone [--repeat N]\n"
+    std::fprintf(stderr, "usage: wp_bench free_drift|two_discs|stefan|bonded_pair [--repeat N]\n"
+                         "       wp_bench box_cyclone [--only radius|cfl|spread] [--dump DIR]\n"
                          "       wp_bench arctic_basin [--config configs/arctic_basin.yaml] "
                          "[--days 4] [--only radius|cfl|E]\n");
     return 2;
   }
   const std::string which = argv[1];
   int repeat = 3;
-  std::string config = "configs/arctic_basin.yaml", only;
+  std::string config = "configs/arctic_basin.yaml", only, dump;
   double days = 4;
   for (int i = 2; i + 1 < argc; ++i) {
     const std::string a = argv[i];
@@ -696,6 +839,7 @@ int main(int argc, char** argv) {
     if (a == "--config") config = argv[i + 1];
     if (a == "--days") days = std::atof(argv[i + 1]);
     if (a == "--only") only = argv[i + 1];
+    if (a == "--dump") dump = argv[i + 1];
   }
   try {
     if (which == "free_drift")
@@ -705,7 +849,7 @@ int main(int argc, char** argv) {
     else if (which == "stefan")
       stefan(repeat);
     else if (which == "box_cyclone")
-      box_cyclone(repeat);
+      box_cyclone(only, dump);
     else if (which == "bonded_pair")
       bonded_pair(repeat);
     else if (which == "arctic_basin")

@@ -132,6 +132,8 @@ TEST(Deformation, Statistics) {
     f.shear.push_back(std::isnan(e) ? kNaN : 0.8 * e / day);
   }
   DeformationStatsParams p;
+  p.lkf_threshold = 0.1 / day;
+  p.tail_min = 0.1 / day;
   const DeformationStats s = deformation_statistics(f, p);
   EXPECT_EQ(s.cells, 10u);
   double sum = 0;
