@@ -172,7 +172,51 @@ def main():
         fig.tight_layout()
         fig.savefig(os.path.join(d, "wp_arctic_basin.png"), dpi=120)
         plt.close(fig)
+    # arctic_basin grid-error norms (scripts/work_precision.sh --with-arctic-norms)
+    npth = os.path.join(d, "wp_arctic_norms.csv")
+    if os.path.exists(npth):
+        arctic_norms_plot(read(npth), os.path.join(d, "wp_arctic_norms.png"))
     print("wrote the wp_*.png plots in", d)
+
+
+def arctic_norms_plot(rows, out):
+    """Error against SYPD per core for three choices of the norm, against r = 12.5 km."""
+    def sypd(r):
+        return (float(r["day"]) / 365.0) / (float(r["run_cpu_s"]) / 86400.0)
+
+    fig, axs = plt.subplots(1, 2, figsize=(11, 4.5))
+    norms = (
+        ("inst", "all", "o-", "all ocean cells, day 4 instantaneous (former norm)"),
+        ("inst", "interior", "s-", "interior cells, day 4 instantaneous"),
+        ("mean", "interior", "^-", "interior cells, 4-day mean (documented norm)"),
+    )
+    for ax, field in ((axs[0], "siconc"), (axs[1], "sithick")):
+        for norm, cells, mk, lab in norms:
+            rr = [r for r in rows if r["pair"].startswith("radius") and r["norm"] == norm
+                  and r["cells"] == cells and r["grid_km"] == "50" and r["day"] != "0"]
+            if not rr:
+                continue
+            x = [sypd(r) for r in rr]
+            y = floor(col(rr, field + "_rel_l2"))
+            line = ax.loglog(x, y, mk, label=lab)[0]
+            if norm == "mean":
+                annotate(ax, x, y, ["%.1f km" % (float(r["run"][1:].rstrip("p")) / 1e3)
+                                    for r in rr])
+            fl = [r for r in rows if r["pair"] == "floor25" and r["norm"] == norm
+                  and r["cells"] == cells and r["grid_km"] == "50" and r["day"] != "0"]
+            if fl:
+                ax.axhline(float(fl[0][field + "_rel_l2"]), color=line.get_color(), lw=0.8,
+                           ls="-.", alpha=0.7)
+        ax.axhline(5e-2, color="grey", lw=0.8, ls=":", label="5 %")
+        ax.axhline(1e-2, color="grey", lw=0.8, ls="--", label="1 %")
+        ax.set_xlabel("simulated years per day per core (CPU time of the 4-day run)")
+        ax.set_ylabel("relative L2 error of %s on the 50 km grid" % field)
+        ax.set_title("arctic_basin vs r = 12.5 km (dash-dot: two 25 km runs, wind +1e-4)",
+                     fontsize=9)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
 
 
 if __name__ == "__main__":

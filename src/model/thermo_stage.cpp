@@ -27,13 +27,12 @@ void ThermoStage::declare_config(Schema& s) {
   s.add_double("thermo.atm.lw_down", 180.0, "W m-2", 0.0, 600.0, "downward longwave");
   s.add_double("thermo.atm.t_air", 253.15, "K", 150.0, 330.0, "air temperature");
   s.add_double("thermo.atm.q_air", 5e-4, "kg kg-1", 0.0, 0.05, "specific humidity");
-  s.add_double("thermo.atm.snowfall", 0.0, "kg m-2 s-1", 0.0, 1.0,
-               "snowfall (water equivalent)");
+  s.add_double("thermo.atm.snowfall", 0.0, "kg m-2 s-1", 0.0, 1.0, "snowfall (water equivalent)");
   s.add_double("thermo.atm.rain", 0.0, "kg m-2 s-1", 0.0, 1.0, "rainfall");
   s.add_double("thermo.semtner.snow_per_year", 0.40, "m", 0.0, 10.0,
                "snow depth falling per year in the Semtner/Fletcher climatology");
-  s.add_choice("thermo.semtner.schedule", "maykut_untersteiner",
-               {"maykut_untersteiner", "uniform"}, "snowfall schedule of the climatology");
+  s.add_choice("thermo.semtner.schedule", "maykut_untersteiner", {"maykut_untersteiner", "uniform"},
+               "snowfall schedule of the climatology");
   s.add_choice("thermo.ocean", "fixed", {"fixed", "slab"},
                "ocean under and between the ice when forcing.source = analytic: fixed "
                "temperature, or a slab mixed layer (thermo.slab_ocean.*) with frazil");
@@ -44,6 +43,18 @@ void ThermoStage::declare_config(Schema& s) {
                "ocean-to-ice heat flux with thermo.ocean_heat_flux_mode = prescribed");
   s.add_double("thermo.new_element_radius", 0.0, "m", 0.0, {},
                "radius of elements made from frazil; 0: a quarter of the grid spacing");
+  s.add_double("thermo.frazil_collection_thickness", 0.0, "m", 0.0, 10.0,
+               "slab ocean: frazil in a cell that holds mobile ice consolidates onto that ice "
+               "each step, closing open water of area (frazil volume) / this thickness (the "
+               "lead-closing thickness h0 of Hibler 1979); 0: frazil waits for a new element");
+  s.add_bool("thermo.slab_ocean.spill_capped_ice", false,
+             "slab ocean: ice area remapped above a cell's area covers the open water of the "
+             "neighbouring cells (removes the open water the cap at concentration 1 makes "
+             "from the packing's moire); false: each cell capped on its own");
+  s.add_bool("thermo.slab_ocean.limit_ocean_heat_flux", false,
+             "slab ocean: the bulk ocean-to-ice heat flux takes at most the mixed layer's heat "
+             "above freezing in the step (CICE frzmlt_bottom_lateral); false: unbounded (the "
+             "excess supercools the layer into frazil)");
 }
 
 ThermoStage::~ThermoStage() = default;
@@ -79,6 +90,9 @@ ThermoStage::ThermoStage(const Config& c, const Grid& grid, bool coupled)
   ocean_flux_ = c.get_double("thermo.ocean_heat_flux");
   sss_ = c.get_double("thermo.ocean_salinity");
   new_radius_ = c.get_double("thermo.new_element_radius");
+  collection_h_ = c.get_double("thermo.frazil_collection_thickness");
+  spill_ = c.get_bool("thermo.slab_ocean.spill_capped_ice");
+  limit_flux_ = c.get_bool("thermo.slab_ocean.limit_ocean_heat_flux");
   if (new_radius_ <= 0) new_radius_ = 0.25 * std::min(grid.dx(0), grid.dy(0));
   sst_.assign(grid.size(), c.get_double("thermo.ocean_temperature"));
   frazil_.assign(grid.size(), 0.0);
@@ -91,6 +105,42 @@ std::size_t import_index(const char* name) {
     if (info[k].name == name) return k;
   }
   throw std::logic_error(std::string("no import field ") + name);
+}
+
+/// The open water of each cell after the ice area above the cell's area (the capped part
+/// a_c - A_c > 0) has covered the open water of its neighbours. An element's disc footprint
+/// carries its ice area 1/eta = 1.10 times denser than its share of the packing, so on cells
+/// of about the element size the remapped ice area of a closed pack alternates above and
+/// below the cell area (the lattice's moire); capping each cell at 1 then shows open water
+/// that is not there (2.7 % of the arctic_basin ocean with 25 km elements, 5 % with 50 km).
+/// One pass in cell order: each capped cell's excess fills the open water of its 8
+/// neighbours (ocean cells) in proportion to it, at most all of it. Total ice area is kept:
+/// the open water removed equals the excess used.
+void spill_capped_ice(const Grid& g, const std::vector<double>& ice_area,
+                      const std::vector<double>& area, std::vector<double>& open) {
+  const int nx = g.nx(), ny = g.ny();
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t c = static_cast<std::size_t>(j) * nx + i;
+      const double excess = ice_area[c] - area[c];
+      if (!(area[c] > 0) || !(excess > 0)) continue;
+      double room = 0;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int a = i + di, b = j + dj;
+          if ((di == 0 && dj == 0) || a < 0 || b < 0 || a >= nx || b >= ny) continue;
+          room += open[static_cast<std::size_t>(b) * nx + a];
+        }
+      if (!(room > 0)) continue;
+      const double keep = 1.0 - std::min(excess, room) / room;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int a = i + di, b = j + dj;
+          if ((di == 0 && dj == 0) || a < 0 || b < 0 || a >= nx || b >= ny) continue;
+          open[static_cast<std::size_t>(b) * nx + a] *= keep;
+        }
+    }
+  }
 }
 
 double ice_snow_mass(const ElementStore& e, const thermo::ZeroLayerParams& p) {
@@ -237,6 +287,22 @@ bool ThermoStage::step(const ThermoInputs& in, const RemapWeights& w, const Grid
   f.sensible = sens_e_;
   f.latent = lat_e_;
   f.albedo = alb_e_;
+  // The bulk ocean-to-ice flux of each element at most the slab's heat above freezing in its
+  // cell per ice area and step (thermo.slab_ocean.limit_ocean_heat_flux, CICE's
+  // frzmlt_bottom_lateral): a 3-hour step must not take more heat than the mixed layer has.
+  std::vector<double> fmax_e;
+  if (limit_flux_ && !coupled_ && ocean_ == "slab") {
+    std::vector<double> fmax_c(nc, 0.0);
+    for (std::size_t c = 0; c < nc; ++c) {
+      if (!grid_->is_ocean(c) || !(ice.ice_area[c] > 0)) continue;
+      const double heat = slab_params_.rho_water * slab_params_.cp_water *
+                          slab_params_.mixed_layer_depth * grid_->cell_area(c) *
+                          std::max(sst_[c] - thermo::freezing_temperature(sss_), 0.0);
+      fmax_c[c] = heat / (ice.ice_area[c] * in.dt);
+    }
+    fmax_e = w.to_elements_per_ice_area(fmax_c);
+    f.ocean_heat_flux_max = fmax_e;
+  }
   std::vector<ColumnBudget> per;
   std::vector<char> remove;
   const thermo::ThermoTotals tot = kernel_->step_columns(in.dt, cols, f, &per, remove);
@@ -307,13 +373,23 @@ bool ThermoStage::step(const ThermoInputs& in, const RemapWeights& w, const Grid
       open[c] = std::max(0.0, area[c] - std::min(ice.ice_area[c], area[c]));
       q[c] = thermo::open_water_flux(open_water_, atm[c], sst_[c]).net;
     }
+    if (spill_) spill_capped_ice(*grid_, ice.ice_area, area, open);
     std::vector<double> heat_in(nc);
     for (std::size_t c = 0; c < nc; ++c) heat_in[c] = ice_heat_c[c] + removal_heat_c_[c];
-    thermo::SlabOceanCells cells{sst_, frazil_, area, open, sal, q, heat_in, {}};
+    // Relaxation of the mixed layer to the freezing point (thermo.slab_ocean.relaxation_time:
+    // the heat the summer mixed layer loses below and sideways, docs/science-thermo.md).
+    std::vector<double> t_freeze;
+    if (slab_params_.relaxation_time > 0) {
+      t_freeze.resize(nc);
+      for (std::size_t c = 0; c < nc; ++c) t_freeze[c] = thermo::freezing_temperature(sal[c]);
+    }
+    thermo::SlabOceanCells cells{sst_, frazil_, area, open, sal, q, heat_in, t_freeze};
     const thermo::SlabOceanTotals st = thermo::slab_ocean_step(slab_params_, cells, in.dt);
     budget_.terms.add_frazil(st);
     heat_.slab = st;
-    if (create_from_frazil(e)) changed = true;
+    std::vector<char> placed(nc, 0);
+    if (create_from_frazil(e, placed)) changed = true;
+    if (collection_h_ > 0 && accrete_frazil(e, open, placed)) changed = true;
   }
 
   double frazil_mass_after = 0;
@@ -381,7 +457,48 @@ void ThermoStage::permute_elements(const std::vector<std::size_t>& perm) {
   }
 }
 
-bool ThermoStage::create_from_frazil(ElementStore& e) {
+bool ThermoStage::accrete_frazil(ElementStore& e, const std::vector<double>& open,
+                                 const std::vector<char>& placed) {
+  // Frazil in a lead is herded against the floes and consolidates onto them (Hibler 1979:
+  // open water freezes over at the lead-closing thickness h0). Per cell with mobile ice and
+  // no new element this step: the cell's frazil V_f joins the elements whose centres lie in
+  // the cell, in proportion to their ice area; they gain ice volume V_f and ice area
+  // min(V_f / h0, open water of the cell). Mass moves between two ice stores (the cell's
+  // frazil and the elements): no budget term, as for a new element.
+  const std::size_t nc = grid_->size();
+  std::vector<double> cell_ice(nc, 0.0);
+  std::vector<std::ptrdiff_t> cell_of(e.size(), -1);
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    if (e.is_fixed(i)) continue;
+    const int ci = grid_->find_i(e.x[i]), cj = grid_->find_j(e.y[i]);
+    if (ci < 0 || cj < 0 || ci >= grid_->nx() || cj >= grid_->ny()) continue;
+    const std::size_t c = static_cast<std::size_t>(cj) * grid_->nx() + ci;
+    if (placed[c] || !(frazil_[c] > 0)) continue;
+    cell_of[i] = static_cast<std::ptrdiff_t>(c);
+    cell_ice[c] += e.ice_area[i];
+  }
+  bool any = false;
+  std::vector<double> gain_area(nc, 0.0), volume(nc, 0.0);
+  for (std::size_t c = 0; c < nc; ++c) {
+    if (!(cell_ice[c] > 0)) continue;
+    volume[c] = frazil_[c];
+    gain_area[c] = std::min(frazil_[c] / collection_h_, open[c]);
+    frazil_[c] = 0.0;
+    any = true;
+  }
+  if (!any) return false;
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    if (cell_of[i] < 0) continue;
+    const std::size_t c = static_cast<std::size_t>(cell_of[i]);
+    const double w = e.ice_area[i] / cell_ice[c];
+    e.ice_volume[i] += w * volume[c];
+    e.ice_area[i] += w * gain_area[c];
+    budget_.accreted_volume += w * volume[c];
+  }
+  return true;
+}
+
+bool ThermoStage::create_from_frazil(ElementStore& e, std::vector<char>& placed_in) {
   const double area = constants::kPi * new_radius_ * new_radius_ / new_eta_;
   const double volume = area * options_.h_min_new;
   const std::vector<std::size_t> ready = thermo::cells_ready_for_new_element(frazil_, volume);
@@ -419,6 +536,7 @@ bool ThermoStage::create_from_frazil(ElementStore& e) {
       for (auto& v : totals_.element) v.push_back(0.0);
       ++budget_.created;
       placed = created = true;
+      placed_in[c] = 1;
     }
   }
   return created;

@@ -30,16 +30,17 @@ struct StepBudget {
   double mass_before = 0, mass_after = 0;
   std::size_t created = 0;        // new elements from frazil
   std::size_t removed_count = 0;  // elements removed (below thermo.a_min or melted away)
+  double accreted_volume = 0;     // m3 of frazil consolidated onto existing elements
   /// |Δmass − (sources − sinks)| / mass_before (0 for an empty ocean).
   double relative_error() const;
 };
 
 struct ThermoInputs {
-  double time = 0;                      // s since run.start, start of the step
-  double dt = 0;                        // s
-  const std::vector<double>* tau_air_x = nullptr;   // per element, N m-2 (wind speed)
+  double time = 0;                                 // s since run.start, start of the step
+  double dt = 0;                                   // s
+  const std::vector<double>* tau_air_x = nullptr;  // per element, N m-2 (wind speed)
   const std::vector<double>* tau_air_y = nullptr;
-  const std::vector<double>* tau_ocean_x = nullptr; // per element, N m-2 (u*)
+  const std::vector<double>* tau_ocean_x = nullptr;  // per element, N m-2 (u*)
   const std::vector<double>* tau_ocean_y = nullptr;
   // Coupled imports on the grid (nullptr when forcing.source = analytic).
   const std::vector<std::vector<double>>* imports = nullptr;
@@ -79,9 +80,8 @@ class ThermoStage {
   /// them with the elements) and, for elements removed in the step, per cell. Quantities,
   /// in kExportTotalNames order: melth (heat, without the penetrating shortwave), swpen,
   /// meltw, salt, lat, sen, lwup, swnet (J; evap in kg), and albedo_area (α A, m2).
-  static constexpr const char* kExportTotalNames[] = {"melth", "swpen", "meltw", "salt",
-                                                      "lat",   "sen",   "lwup",  "swnet",
-                                                      "evap",  "albedo_area"};
+  static constexpr const char* kExportTotalNames[] = {
+      "melth", "swpen", "meltw", "salt", "lat", "sen", "lwup", "swnet", "evap", "albedo_area"};
   static constexpr std::size_t kExportTotals = std::size(kExportTotalNames);
   struct ExportTotals {
     std::vector<std::vector<double>> element;  // [k][element]
@@ -113,7 +113,9 @@ class ThermoStage {
  private:
   void element_forcing(const ThermoInputs& in, const RemapWeights& w, const ElementStore& e);
   void atmosphere_on_cells(const ThermoInputs& in, std::vector<thermo::OpenWaterForcing>& f) const;
-  bool create_from_frazil(ElementStore& e);
+  bool create_from_frazil(ElementStore& e, std::vector<char>& placed);
+  bool accrete_frazil(ElementStore& e, const std::vector<double>& open,
+                      const std::vector<char>& placed);
   void book_cell_totals(const RemapWeights& w, const ElementStore& e,
                         const std::vector<thermo::ColumnBudget>& per,
                         const std::vector<thermo::LateralMeltBooking>& lat,
@@ -136,12 +138,15 @@ class ThermoStage {
   double sw_ = 0, lw_ = 0, t_air_ = 0, q_air_ = 0, snow_rate_ = 0, rain_rate_ = 0;
   double ocean_flux_ = 0, sss_ = 34.0;
   double new_radius_ = 0, new_eta_ = 0.9069;
+  double collection_h_ = 0;  // m, thermo.frazil_collection_thickness (0: off)
+  bool spill_ = false;       // thermo.slab_ocean.spill_capped_ice
+  bool limit_flux_ = false;  // thermo.slab_ocean.limit_ocean_heat_flux
 
   // per cell
   std::vector<double> sst_, frazil_, removal_heat_c_;
   // per element forcing for the kernel
-  std::vector<double> sw_e_, lw_e_, ta_e_, qa_e_, wind_e_, rho_e_, snow_e_, rain_e_, tw_e_,
-      sal_e_, stress_e_, qocn_e_, sens_e_, lat_e_, alb_e_;
+  std::vector<double> sw_e_, lw_e_, ta_e_, qa_e_, wind_e_, rho_e_, snow_e_, rain_e_, tw_e_, sal_e_,
+      stress_e_, qocn_e_, sens_e_, lat_e_, alb_e_;
   ExportTotals totals_;
   StepBudget budget_;
   HeatTerms heat_;

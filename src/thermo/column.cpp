@@ -271,6 +271,7 @@ ColumnBudget zero_layer_step(const ZeroLayerParams& p, const ColumnForcing& f, d
   if (p.ocean_mode == OceanHeatFluxMode::Bulk) {
     const double u_star = std::max(std::sqrt(std::abs(f.ocean_stress) / p.rho_water), p.u_star_min);
     f_ocn = p.rho_water * p.cp_water * p.ocean_ch * u_star * (f.t_water - t_f);
+    if (f_ocn > 0) f_ocn = std::min(f_ocn, std::max(f.ocean_heat_flux_max, 0.0));
   }
   b.heat_ocean_used = f_ocn * ad;
   b.heat_to_ocean -= b.heat_ocean_used;

@@ -14,6 +14,7 @@
 // forcing at the element and a Params struct, and returns the new state and every budget
 // term. It performs no I/O and keeps no clock.
 #include <cstdint>
+#include <limits>
 
 #include "core/constants.hpp"
 
@@ -100,6 +101,10 @@ struct ColumnForcing {
   double s_water = 34.0;                // psu, ocean salinity (sets T_f = T0 - 0.054 S)
   double ocean_stress = 0;              // N m-2, |tau_w| ice-ocean stress magnitude
   double ocean_heat_flux = 0;           // W m-2, used when ocean_mode == Prescribed (ocean -> ice)
+  // Upper bound of the bulk ocean-to-ice flux (W m-2): the mixed layer's heat above freezing
+  // per ice area and step, rho_w c_w h_ml (T_w - T_f) A_cell / (A_ice dt) (CICE
+  // frzmlt_bottom_lateral); infinity = no bound (a fixed, unlimited ocean).
+  double ocean_heat_flux_max = std::numeric_limits<double>::infinity();
   // Prescribed turbulent fluxes (Semtner/Fletcher test): when set, sensible and latent are
   // these constants (W m-2, positive toward the surface) instead of the bulk formulae.
   bool prescribed_turbulent = false;

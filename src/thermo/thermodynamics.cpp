@@ -98,6 +98,7 @@ class ZeroLayerThermodynamics final : public Thermodynamics {
     check_forcing_size(f.sensible, "sensible", n, prescribed);
     check_forcing_size(f.latent, "latent", n, prescribed);
     check_forcing_size(f.albedo, "albedo", n, false);
+    check_forcing_size(f.ocean_heat_flux_max, "ocean_heat_flux_max", n, false);
 
     if (per_element) per_element->assign(n, ColumnBudget{});
     remove.assign(n, 0);
@@ -125,6 +126,7 @@ class ZeroLayerThermodynamics final : public Thermodynamics {
         cf.latent = at(f.latent, i);
       }
       if (cf.prescribed_albedo) cf.albedo = at(f.albedo, i);
+      if (!f.ocean_heat_flux_max.empty()) cf.ocean_heat_flux_max = at(f.ocean_heat_flux_max, i);
       ColumnState s{e.ice_area[i], e.ice_volume[i], e.snow_volume[i], e.surface_temperature[i]};
       const ColumnBudget b = zero_layer_step(params_, cf, dt, s);
       e.ice_volume[i] = s.ice_volume;
@@ -268,7 +270,8 @@ void declare_config(Schema& s) {
   s.add_double("thermo.slab_ocean.mixed_layer_depth", 30.0, "m", 0.1, 1e4,
                "Depth of the slab mixed layer");
   s.add_double("thermo.slab_ocean.relaxation_time", 0.0, "s", 0.0, 1e12,
-               "Relaxation time of the SST to its climatology (0: no relaxation)");
+               "Relaxation time of the slab mixed-layer temperature to the freezing point "
+               "(thermo.ocean: slab; 0: no relaxation)");
   s.add_double("thermo.slab_ocean.deep_heat_flux", 0.0, "W m-2", -1e3, 1e3,
                "Heat flux into the mixed layer from below (positive warms)");
 }

@@ -8,7 +8,8 @@
 // elements of min(R, 0.36 dx), the rules of wp_bench arctic_basin) and writes, for the
 // ocean cells of the grid, text records of one line each:
 //   cells N                 then N lines "i j area_m2" (the ocean cells, in grid order)
-//   inst DAY conc... / vol...   siconc (1) and ice volume per cell area (m) at the end of
+//   inst DAY conc... / area... / vol...   siconc (1, capped at 1), ice area per cell area
+//                           (1, not capped) and ice volume per cell area (m) at the end of
 //                           each day (DAY 0: the initial state after the set-up remap)
 //   mean DAY conc... / vol...   the same, averaged over the day's coupling steps
 //   cost wall_s cpu_s substeps elements
@@ -76,35 +77,42 @@ int main(int argc, char** argv) {
     for (std::size_t k : cells)
       std::printf("%zu %zu %.9g\n", k % g.nx(), k / g.nx(), g.cell_area(k));
     const std::size_t nc = cells.size();
-    auto fields = [&](std::vector<double>& conc, std::vector<double>& vol) {
+    auto fields = [&](std::vector<double>& conc, std::vector<double>& area,
+                      std::vector<double>& vol) {
       const GridIceState& gi = m.grid_ice();
       conc.resize(nc);
+      area.resize(nc);
       vol.resize(nc);
       for (std::size_t q = 0; q < nc; ++q) {
         conc[q] = gi.concentration[cells[q]];
+        area[q] = gi.ice_area[cells[q]] / g.cell_area(cells[q]);
         vol[q] = gi.ice_volume[cells[q]] / g.cell_area(cells[q]);
       }
     };
-    std::vector<double> conc, vol;
-    fields(conc, vol);
+    std::vector<double> conc, area, vol;
+    fields(conc, area, vol);
     write("inst", 0, "conc", conc);
+    write("inst", 0, "area", area);
     write("inst", 0, "vol", vol);
     const long per_day = std::lround(86400.0 / dt);
     const std::clock_t c0 = std::clock();
     const auto t0 = std::chrono::steady_clock::now();
     for (int d = 1; d <= static_cast<int>(std::lround(days)); ++d) {
-      std::vector<double> mc(nc, 0.0), mv(nc, 0.0);
+      std::vector<double> mc(nc, 0.0), ma(nc, 0.0), mv(nc, 0.0);
       for (long k = 0; k < per_day; ++k) {
         m.advance(dt);
-        fields(conc, vol);
+        fields(conc, area, vol);
         for (std::size_t q = 0; q < nc; ++q) {
           mc[q] += conc[q] / per_day;
+          ma[q] += area[q] / per_day;
           mv[q] += vol[q] / per_day;
         }
       }
       write("inst", d, "conc", conc);
+      write("inst", d, "area", area);
       write("inst", d, "vol", vol);
       write("mean", d, "conc", mc);
+      write("mean", d, "area", ma);
       write("mean", d, "vol", mv);
       std::fflush(stdout);
     }
