@@ -547,8 +547,9 @@ void Model::run_dynamics(double dt_couple) {
     if (win_.open) {
       // Decomposed: this rank's owned elements, then their ghosts from their owners.
       half_kick(kick_kind_, ocean_, kick_arrays(), 0.5 * dt);
-      moved = comm_.max(drift_range(win_.e, win_.own_lo, win_.own_hi, dt));
-      halo({&win_.e.x, &win_.e.y, &win_.e.theta, &win_.e.vx, &win_.e.vy, &win_.e.omega});
+      moved = drift_range(win_.e, win_.own_lo, win_.own_hi, dt);
+      halo_max({&win_.e.x, &win_.e.y, &win_.e.theta, &win_.e.vx, &win_.e.vy, &win_.e.omega},
+               &moved);  // and the largest step of all ranks
     } else {
       kick_blocks(kick_arrays(), 0.5 * dt);
       gather_velocities();  // the drift and the forces read every element's velocity
@@ -681,9 +682,12 @@ void Model::open_window() {
   std::vector<std::uint8_t> local(n, 0);
   for (std::size_t k = off[me]; k < off[me + 1]; ++k) local[k] = 1;
   std::vector<std::vector<std::uint32_t>> send(nr), recv(nr);
+  std::vector<std::uint8_t> adjacent(static_cast<std::size_t>(nr) * nr, 0);  // rank graph
   auto link = [&](std::uint32_t a, std::uint32_t b) {
     const int oa = owner[a], ob = owner[b];
     if (oa == ob) return;
+    adjacent[static_cast<std::size_t>(oa) * nr + ob] = 1;
+    adjacent[static_cast<std::size_t>(ob) * nr + oa] = 1;
     if (oa == me) {
       local[b] = 1;
       send[ob].push_back(a);
@@ -713,6 +717,9 @@ void Model::open_window() {
   }
   w.send = std::move(send);
   w.recv = std::move(recv);
+  w.complete = true;  // every rank a halo neighbour of every other (e.g. any 2-rank run)
+  for (int a = 0; a < nr; ++a)
+    for (int b = 0; b < nr; ++b) w.complete = w.complete && (a == b || adjacent[a * nr + b]);
   const std::size_t nl = w.element_full.size();
   w.own_lo = static_cast<std::size_t>(local_of[off[me]] < 0 ? 0 : local_of[off[me]]);
   w.own_hi = w.own_lo + (off[me + 1] - off[me]);
@@ -773,23 +780,39 @@ void Model::open_window() {
 }
 
 void Model::halo(std::initializer_list<std::vector<double>*> arrays) {
+  halo_max(arrays, nullptr);
+}
+
+void Model::halo_max(std::initializer_list<std::vector<double>*> arrays, double* vmax) {
   Window& w = win_;
   const std::size_t na = arrays.size();
+  // The maximum rides on the halo messages when every rank sends to every other; otherwise
+  // it takes an all-reduce of its own.
+  const bool ride = vmax && w.complete;
+  const int me = comm_.rank();
   for (std::size_t r = 0; r < w.send.size(); ++r) {
+    const std::size_t extra = ride && static_cast<int>(r) != me ? 1 : 0;
     std::vector<double>& sb = w.send_buf[r];
-    sb.resize(na * w.send[r].size());
+    sb.resize(na * w.send[r].size() + extra);
     std::size_t q = 0;
     for (const std::vector<double>* a : arrays)
       for (const std::uint32_t k : w.send[r]) sb[q++] = (*a)[k];
-    w.recv_buf[r].resize(na * w.recv[r].size());
+    if (extra) sb[q] = *vmax;
+    w.recv_buf[r].resize(na * w.recv[r].size() + extra);
   }
   comm_.exchange(w.send_buf, w.recv_buf);
+  double m = vmax ? *vmax : 0.0;
   for (std::size_t r = 0; r < w.recv.size(); ++r) {
     const std::vector<double>& rb = w.recv_buf[r];
     std::size_t q = 0;
     for (std::vector<double>* a : arrays)
       for (const std::uint32_t k : w.recv[r]) (*a)[k] = rb[q++];
+    if (ride && static_cast<int>(r) != me) {
+      const double v = rb[q];
+      m = (v > m || v != v) ? v : m;  // a NaN stays NaN: the guard sees it
+    }
   }
+  if (vmax) *vmax = ride ? m : comm_.max(*vmax);
 }
 
 void Model::close_window() {
@@ -808,7 +831,7 @@ void Model::close_window() {
     put(w.e.field(f), elements_.field(f));
   put(w.tau_ocean_x, tau_ocean_x_);
   put(w.tau_ocean_y, tau_ocean_y_);
-  for (double* a : full) comm_.allgather_blocks(a, w.offsets);
+  comm_.allgather_blocks(full, w.offsets);
   // 2. The per-pair and per-bond state each rank is canonical for, into the full model.
   std::vector<char> mine;
   w.contact->pack_window(w.e, w.pairs, w.view(), mine);

@@ -157,6 +157,8 @@ class Model {
   void open_window();
   void close_window();
   void halo(std::initializer_list<std::vector<double>*> arrays);
+  /// halo() that also replaces *vmax by its maximum over the ranks.
+  void halo_max(std::initializer_list<std::vector<double>*> arrays, double* vmax);
   KickArrays window_kick_arrays();
   void gather_ocean_stress();
   void gather_velocities();
@@ -176,6 +178,7 @@ class Model {
     std::vector<std::uint8_t> mobile;
     std::vector<std::vector<std::uint32_t>> send, recv;  // halo plan: local indices per rank
     std::vector<std::vector<double>> send_buf, recv_buf;
+    bool complete = false;  // every rank exchanges ghosts with every other
     LocalView view() const { return {&element_full, &pair_full, &owned}; }
   };
   Window win_;

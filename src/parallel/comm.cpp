@@ -144,9 +144,9 @@ void Comm::allgather_blocks(double* v, const std::vector<std::size_t>& offsets) 
         "MPI_Allgatherv(blocks)");
 }
 
-void Comm::allgather_blocks(std::initializer_list<double*> arrays,
+void Comm::allgather_blocks(const std::vector<double*>& arrays,
                             const std::vector<std::size_t>& offsets) const {
-  if (!impl_ || arrays.size() == 0) return;
+  if (!impl_ || arrays.empty()) return;
   if (offsets.size() != static_cast<std::size_t>(size_) + 1) {
     throw Error("parallel: allgather_blocks needs size() + 1 offsets");
   }
@@ -301,8 +301,7 @@ std::int64_t Comm::sum(std::int64_t v) const {
 }
 void Comm::sum(std::int64_t*, std::size_t) const {}
 void Comm::allgather_blocks(double*, const std::vector<std::size_t>&) const {}
-void Comm::allgather_blocks(std::initializer_list<double*>, const std::vector<std::size_t>&) const {
-}
+void Comm::allgather_blocks(const std::vector<double*>&, const std::vector<std::size_t>&) const {}
 
 void Comm::allgatherv_bytes(const void* data, std::size_t bytes, std::vector<char>& out,
                             std::vector<std::size_t>& counts) const {

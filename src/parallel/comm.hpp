@@ -80,8 +80,12 @@ class Comm {
   /// the same on every rank); afterwards every rank holds every block.
   void allgather_blocks(double* v, const std::vector<std::size_t>& offsets) const;
   /// The same for several arrays of the same length in one message (packed).
-  void allgather_blocks(std::initializer_list<double*> arrays,
+  void allgather_blocks(const std::vector<double*>& arrays,
                         const std::vector<std::size_t>& offsets) const;
+  void allgather_blocks(std::initializer_list<double*> arrays,
+                        const std::vector<std::size_t>& offsets) const {
+    allgather_blocks(std::vector<double*>(arrays), offsets);
+  }
 
   /// send[r] goes to rank r; returns recv[r], what rank r sent here.
   template <class T>

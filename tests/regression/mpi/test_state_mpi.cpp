@@ -99,6 +99,25 @@ TEST(StateMpi, BondedHopkinsEveryStep) {
       40);
 }
 
+TEST(StateMpi, MigrationEveryTwoMinutes) {
+  // Decomposed dynamics: the window closes every coupling step (2 min here) and at every
+  // neighbor rebuild (a tiny skin: a rebuild every few sub-steps), so elements change rank
+  // many times; the whole state, every spring, plastic overlap and bond span, is compared with
+  // the serial model after each coupling step, for 3 hours.
+  side_by_side(
+      FLOES_SOURCE_DIR "/configs/default.yaml",
+      {"packing.radius=20 km", "run.coupling_interval=2 min", "dynamics.skin_fraction=0.005"}, 90,
+      40);
+}
+
+TEST(StateMpi, ReplicatedDynamics) {
+  // parallel.dynamics = replicated: every rank does every pair, the drag kicks in blocks.
+  side_by_side(FLOES_SOURCE_DIR "/configs/default.yaml",
+               {"packing.radius=20 km", "run.coupling_interval=10 min",
+                "dynamics.skin_fraction=0.02", "parallel.dynamics=replicated"},
+               6, 40);
+}
+
 TEST(StateMpi, ThermodynamicsCreationRemovalEveryStep) {
   side_by_side(FLOES_SOURCE_DIR "/tests/regression/mpi/thermo_scene.yaml", {}, 16, 50);
 }
