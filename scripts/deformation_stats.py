@@ -18,11 +18,15 @@ history file (siu, siv; time means weighted by the ice fraction):
     by maximum likelihood: alpha = 1 + n / sum ln(eps / eps_min) (Clauset et al. 2009).
 
 Usage:
-  scripts/deformation_stats.py history FILE [--record -1] [--lkf 0.1] [--tail-min 0.02]
-        prints the statistics of one record (default the last) of a floes history file
+  scripts/deformation_stats.py history FILE [--record -1 | --records 4:8] [--lkf 0.1]
+                                [--tail-min 0.02] [--fields OUT.csv]
+        prints the statistics of one record (default the last) of a floes history file, or of
+        the cells of several records together (--records FIRST:END, as wp_bench box_cyclone
+        does for the 4 six-hour records of day 2)
   scripts/deformation_stats.py plot [RESULTS_DIR] [--dump DIR]
         docs/results/wp_box_cyclone.csv (wp_bench box_cyclone) -> d10_deformation.png (errors
-        of the statistics against the finest run vs wall time, log-log); with --dump DIR (the
+        of the statistics against the finest run vs wall time, log-log, with the spread of the
+        runs of the reference setting that differ by a 1e-6 perturbation); with --dump DIR (the
         fields written by wp_bench box_cyclone --dump DIR) also d10_deformation_pdf.png (the
         PDFs of eps of the radius sweep)
 """
@@ -96,23 +100,42 @@ def cmd_history(a):
         nrec = ds.variables["siu"].shape[0]
         if nrec == 0:
             sys.exit("deformation_stats.py: %s has no records" % a.file)
-        k = a.record if a.record >= 0 else nrec + a.record
-        if not 0 <= k < nrec:
-            sys.exit("deformation_stats.py: --record %d: %s has records 0..%d" % (a.record, a.file, nrec - 1))
-        u = np.ma.filled(ds.variables["siu"][k].astype(float), np.nan)
-        v = np.ma.filled(ds.variables["siv"][k].astype(float), np.nan)
+        if a.records:
+            try:
+                lo, hi = (int(q) for q in a.records.split(":"))
+            except ValueError:
+                sys.exit("deformation_stats.py: --records %s: give FIRST:END (END excluded), e.g. 4:8"
+                         % a.records)
+            recs = list(range(lo if lo >= 0 else nrec + lo, hi if hi > 0 else nrec + hi))
+        else:
+            recs = [a.record if a.record >= 0 else nrec + a.record]
+        if not recs or not all(0 <= k < nrec for k in recs):
+            sys.exit("deformation_stats.py: %s has records 0..%d; asked for %s"
+                     % (a.file, nrec - 1, a.records or a.record))
         x = ds.variables["x"][:]
         y = ds.variables["y"][:]
-        t = float(ds.variables["time"][k]) if "time" in ds.variables else float("nan")
-    dx = float(x[1] - x[0]) if x.size > 1 else 1.0
-    dy = float(y[1] - y[0]) if y.size > 1 else 1.0
-    D, S, eps = strain_rates(u * DAY, v * DAY, dx, dy)  # day-1
+        dx = float(x[1] - x[0]) if x.size > 1 else 1.0
+        dy = float(y[1] - y[0]) if y.size > 1 else 1.0
+        fields = []
+        for k in recs:
+            u = np.ma.filled(ds.variables["siu"][k].astype(float), np.nan)
+            v = np.ma.filled(ds.variables["siv"][k].astype(float), np.nan)
+            fields.append(strain_rates(u * DAY, v * DAY, dx, dy))  # day-1
+        times = [float(ds.variables["time"][k]) for k in recs] if "time" in ds.variables else []
+    if a.fields:
+        with open(a.fields, "w") as f:
+            f.write("record,i,j,divergence_per_day,shear_per_day,total_per_day\n")
+            for k, (D, S, eps) in zip(recs, fields):
+                for j, i in zip(*np.nonzero(np.isfinite(eps))):
+                    f.write("%d,%d,%d,%.9e,%.9e,%.9e\n" % (k, i, j, D[j, i], S[j, i], eps[j, i]))
+    D, S, eps = (np.concatenate([q[n].ravel() for q in fields]) for n in range(3))
     s = statistics(D, S, eps, a.lkf, a.tail_min)
-    print("file,record,time,cells,mean_total_per_day,mean_div_per_day,mean_shear_per_day,"
+    print("file,records,time_end,cells,mean_total_per_day,mean_div_per_day,mean_shear_per_day,"
           "lkf_fraction,tail_cells,tail_exponent")
-    print("%s,%d,%g,%d,%.6e,%.6e,%.6e,%.6e,%d,%.6e" % (
-        a.file, k, t, s["cells"], s["mean_total"], s["mean_divergence"], s["mean_shear"],
-        s["lkf_fraction"], s["tail_cells"], s["tail_exponent"]))
+    print("%s,%s,%g,%d,%.6e,%.6e,%.6e,%.6e,%d,%.6e" % (
+        a.file, " ".join(str(k) for k in recs), times[-1] if times else float("nan"), s["cells"],
+        s["mean_total"], s["mean_divergence"], s["mean_shear"], s["lkf_fraction"], s["tail_cells"],
+        s["tail_exponent"]))
 
 
 def read_csv(path):
@@ -139,14 +162,19 @@ def cmd_plot(a):
         if not rs:
             continue
         t = [float(r["wall_s"]) for r in rs]
+        ref = [r for r in rows if r["case"] == sweep][-1]
+        spread = [r for r in rows if r["case"].startswith("box_cyclone_spread_") and
+                  r["radius_m"] == ref["radius_m"] and r["cfl"] == ref["cfl"]][:-1]
         for c, name, style in cols:
-            ax.loglog(t, [max(float(r[c]), 1e-4) for r in rs], style, label=name)
+            line, = ax.loglog(t, [max(float(r[c]), 1e-4) for r in rs], style, label=name)
+            if spread:  # the largest difference between perturbed runs of the reference setting
+                ax.axhline(max(float(r[c]) for r in spread), color=line.get_color(), lw=0.8, ls="--")
         for r, tt in zip(rs, t):
             txt = ("r %.2f km" % (float(r["radius_m"]) / 1e3)) if sweep.endswith("radius") else \
                 ("cfl %g" % float(r["cfl"]))
             ax.annotate(txt, (tt, max(float(r["def_mean_rel_err"]), 1e-4)), textcoords="offset points",
                         xytext=(4, 3), fontsize=7)
-        ax.set_xlabel("wall time, s (2 days)")
+        ax.set_xlabel("wall time, s (2 days; dashed: spread of perturbed reference runs)")
         ax.set_ylabel("relative error vs the finest run")
         ax.set_title("D10 box cyclone, deformation statistics: " + lab, fontsize=9)
         ax.legend(fontsize=7)
@@ -189,6 +217,9 @@ def main():
     h = sub.add_parser("history", help="statistics of one record of a history file")
     h.add_argument("file")
     h.add_argument("--record", type=int, default=-1, help="record index (default -1: the last)")
+    h.add_argument("--records", help="FIRST:END, the records pooled (END excluded; negative from the "
+                   "end): the box test's day 2 of 6-hourly records is 4:8")
+    h.add_argument("--fields", help="also write the D, S, eps fields (day-1) to this CSV")
     h.add_argument("--lkf", type=float, default=0.1, help="LKF threshold, day-1 (default 0.1)")
     h.add_argument("--tail-min", type=float, default=0.02, help="tail start eps_min, day-1 (default 0.02)")
     p = sub.add_parser("plot", help="plots from wp_box_cyclone.csv")

@@ -100,7 +100,7 @@ def main():
         fig, axs = plt.subplots(1, 2, figsize=(11, 4.5))
         for ax, case, key, title in (
             (axs[0], "box_cyclone_radius", "radius_m", "element radius (cfl 0.15), ref. r = 2.83 km"),
-            (axs[1], "box_cyclone_cfl", "cfl", "dynamics.cfl (r = 8 km), ref. cfl 0.02"),
+            (axs[1], "box_cyclone_cfl", "cfl", "dynamics.cfl (r = 8 km), ref. cfl 0.01"),
         ):
             rr = [r for r in rows if r["case"] == case][:-1]  # drop the reference itself
             t = col(rr, "wall_s")
