@@ -296,3 +296,22 @@ TEST(OceanKick, WithoutIceAreaTheKickIsTheLinearSolve) {
   EXPECT_NEAR(b.vx[0], ex, 1e-15 * std::hypot(ex, ey));
   EXPECT_NEAR(b.vy[0], ey, 1e-15 * std::hypot(ex, ey));
 }
+
+TEST(OceanKick, HalfKickIsTheQuarticSolverAndLeavesTheOtherKindsAlone) {
+  // half_kick (the Model's entry) runs the quartic solver at the CPU's level for the drag
+  // kicks, and the unchanged linear solve for the explicit and Coriolis kicks.
+  const Batch b0 = sweep();
+  OceanDragParams ocean;
+  ocean.turning_angle = -0.2;
+  for (KickKind kind :
+       {KickKind::Explicit, KickKind::Drag, KickKind::Coriolis, KickKind::DragCoriolis}) {
+    Batch a = b0, q = b0, o = b0;
+    half_kick(kind, ocean, a.arrays(0.5), 30.0);
+    half_kick_quartic(kind, ocean, q.arrays(0.5), 30.0, kick_isa());
+    half_kick_newton(kind, ocean, o.arrays(0.5), 30.0);
+    EXPECT_TRUE(same_bits(a.vx, q.vx) && same_bits(a.vy, q.vy) && same_bits(a.sx, q.sx));
+    if (kind == KickKind::Explicit || kind == KickKind::Coriolis) {
+      EXPECT_TRUE(same_bits(a.vx, o.vx) && same_bits(a.vy, o.vy) && same_bits(a.omega, o.omega));
+    }
+  }
+}
