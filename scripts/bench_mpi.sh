@@ -5,19 +5,22 @@
 # --reps repetitions are printed with the load average.
 #
 #   scripts/bench_mpi.sh [--reps 3] [--floes build/src/driver/floes] [--radius 1.4]
-#                        [--duration '10 s'] [--lammps-steps 3000] [--rx 5 --ry 2]
+#                        [--duration '10 s'] [--bonded-duration '2 min'] [--lammps-steps 3000]
+#                        [--rx 5 --ry 2] [--dynamics decomposed|replicated]
 #                        [--data data.jammed] [--work /tmp/floes_mpi_bench] [--no-lammps]
 #
 # floes cases (the default scene, resized: --radius km gives the element count):
-#   bonded: hopkins bonds with drag and Coriolis (the implicit half kicks are per element and
-#           run in blocks on the ranks; pair and bond forces are computed on every rank)
-#   hooke:  the same sheet with hooke contacts and no drag (explicit kicks: nothing per element
-#           worth splitting; shows the cost of the replicated pair work)
+#   bonded: hopkins bonds with drag and Coriolis (P2-like: bonds, implicit drag half kicks)
+#   hooke:  the same sheet with hooke contacts and no drag (P1-like: explicit kicks)
+# Both run with parallel.dynamics = --dynamics (decomposed: each rank advances its own
+# elements with ghosts; replicated: every rank does every pair, drag kicks split).
+# --radius 1.4 gives ~100k elements, 0.44 ~1M; LAMMPS --rx 10 --ry 10 gives 1M.
 # LAMMPS: ../shared/peers/lammps in.bench (gran/hooke/history), rx × ry copies of the jammed
 # 10k packing (data.jammed from the peer's in.prep; about 50 s to make when missing).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-reps=3; floes="$here/build/src/driver/floes"; radius=1.4; duration="10 s"
+reps=3; floes="$here/build/src/driver/floes"; radius=1.4; duration="10 s"; bduration="2 min"
+dynamics=decomposed
 lsteps=3000; rx=5; ry=2; data=""; work=/tmp/floes_mpi_bench; lammps=1
 peer="$here/../shared/peers/lammps"; [ -d "$peer" ] || peer=/work/shared/peers/lammps
 while [ $# -gt 0 ]; do
@@ -26,6 +29,8 @@ while [ $# -gt 0 ]; do
     --floes) floes="$2"; shift 2 ;;
     --radius) radius="$2"; shift 2 ;;
     --duration) duration="$2"; shift 2 ;;
+    --bonded-duration) bduration="$2"; shift 2 ;;
+    --dynamics) dynamics="$2"; shift 2 ;;
     --lammps-steps) lsteps="$2"; shift 2 ;;
     --rx) rx="$2"; shift 2 ;;
     --ry) ry="$2"; shift 2 ;;
@@ -44,13 +49,15 @@ if [ "$lammps" = 1 ]; then
   if [ ! -s "$work/data.jammed" ]; then (cd "$work" && lmp -in in.prep -log log.prep -screen none); fi
 fi
 scene="$here/configs/default.yaml"
-common=(--set "packing.radius=$radius km" --set "run.duration=$duration"
-        --set "run.coupling_interval=$duration" --set io.history.enabled=false
-        --set restart.at_end=false --set thermo.model=none)
-# hooke: the sub-step capped to about the bonded one (dynamics.max_substep) for equal step counts
-declare -A extra=([bonded]="" [hooke]="--set contact.model=hooke --set dynamics.ocean_drag=false --set contact.hooke.kn=1e7 --set dynamics.max_substep=0.016")
+common=(--set "packing.radius=$radius km" --set io.history.enabled=false
+        --set restart.at_end=false --set thermo.model=none --set "parallel.dynamics=$dynamics")
+# bonded: the scene's own sub-step (~0.8 s at 1.4 km), a longer span for enough sub-steps;
+# hooke: the sub-step capped (dynamics.max_substep) so that the packing stays put
+bd=${bduration// /}; hd=${duration// /}
+declare -A extra=([bonded]="--set run.duration=$bd --set run.coupling_interval=$bd"
+                  [hooke]="--set run.duration=$hd --set run.coupling_interval=$hd --set contact.model=hooke --set dynamics.ocean_drag=false --set contact.hooke.kn=1e7 --set dynamics.max_substep=0.016")
 results="$work/results.txt"; : > "$results"
-echo "# $(date -u) $(uptime)" | tee -a "$results"
+echo "# $(date -u) $(uptime) | $(nproc) CPUs | parallel.dynamics=$dynamics radius $radius km" | tee -a "$results"
 for rep in $(seq 1 "$reps"); do
   for case in bonded hooke; do
     for np in 1 2; do

@@ -243,8 +243,10 @@ std::unique_ptr<ContactModel> HookeContact::localize(const ElementStore&, const 
     c->xi_y_[k] = xi_y_[pf[k]];
     c->m_eff_[k] = m_eff_[pf[k]];
   }
-  // The local copy is never rebuilt (a window ends at every neighbor rebuild): the keys only.
-  c->history_.reset(local_elements, local_pairs);
+  // The local copy is never rebuilt (a window ends at every neighbor rebuild), so it needs no
+  // id keys of its pairs.
+  (void)local_elements;
+  (void)local_pairs;
   return c;
 }
 
