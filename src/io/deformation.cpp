@@ -91,9 +91,8 @@ DeformationStats deformation_statistics(const StrainRateFields& f,
   s.mean_divergence = sum_d / n;
   s.mean_shear = sum_s / n;
   s.lkf_fraction = static_cast<double>(above) / n;
-  s.tail_exponent = s.tail_cells >= 2 && sum_log > 0
-                        ? 1.0 + static_cast<double>(s.tail_cells) / sum_log
-                        : kNaN;
+  s.tail_exponent =
+      s.tail_cells >= 2 && sum_log > 0 ? 1.0 + static_cast<double>(s.tail_cells) / sum_log : kNaN;
   return s;
 }
 

@@ -27,8 +27,8 @@
 namespace floes {
 
 struct DeformationGrid {
-  int nx = 0, ny = 0;       // cells; cell (i, j) is index j * nx + i
-  double dx = 0, dy = 0;    // cell size, m
+  int nx = 0, ny = 0;     // cells; cell (i, j) is index j * nx + i
+  double dx = 0, dy = 0;  // cell size, m
 };
 
 struct StrainRateFields {
@@ -57,7 +57,6 @@ struct DeformationStats {
   double tail_exponent = 0;    // alpha (NaN with fewer than 2 tail cells), 1
 };
 
-DeformationStats deformation_statistics(const StrainRateFields& f,
-                                        const DeformationStatsParams& p);
+DeformationStats deformation_statistics(const StrainRateFields& f, const DeformationStatsParams& p);
 
 }  // namespace floes

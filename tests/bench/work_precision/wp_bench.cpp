@@ -527,10 +527,12 @@ double rel_l2_defined(const std::vector<double>& a, const std::vector<double>& r
   return den > 0 ? std::sqrt(num / den) : std::numeric_limits<double>::quiet_NaN();
 }
 
-double rel_diff(double a, double ref) { return std::fabs(a - ref) / std::fabs(ref); }
+double rel_diff(double a, double ref) {
+  return std::fabs(a - ref) / std::fabs(ref);
+}
 
-void dump_strain(const std::string& dir, const std::string& name, double r, double cfl,
-                 int member, const StrainRateFields& f) {
+void dump_strain(const std::string& dir, const std::string& name, double r, double cfl, int member,
+                 const StrainRateFields& f) {
   char path[512];
   std::snprintf(path, sizeof path, "%s/d10_%s_r%d_cfl%g_m%d.csv", dir.c_str(), name.c_str(),
                 static_cast<int>(r), cfl, member);
@@ -578,26 +580,28 @@ void box_cyclone(const std::string& only, const std::string& dump) {
     for (const Case& k : cases) {
       Row row{k, 0, 0, 0, 0, {}};
       row.f = box_cyclone_run(k.r, k.cfl, k.member, row.wall, row.sub, row.n, row.esteps);
-      std::fprintf(stderr, "%s r %g cfl %g member %d: %zu elements, %.1f s, <eps> %.4f day-1, "
-                   "LKF %.3f, alpha %.3f\n", name, k.r, k.cfl, k.member, row.n, row.wall,
-                   86400 * row.f.stats.mean_total, row.f.stats.lkf_fraction,
-                   row.f.stats.tail_exponent);
+      std::fprintf(stderr,
+                   "%s r %g cfl %g member %d: %zu elements, %.1f s, <eps> %.4f day-1, "
+                   "LKF %.3f, alpha %.3f\n",
+                   name, k.r, k.cfl, k.member, row.n, row.wall, 86400 * row.f.stats.mean_total,
+                   row.f.stats.lkf_fraction, row.f.stats.tail_exponent);
       if (!dump.empty()) dump_strain(dump, name, k.r, k.cfl, k.member, row.f.strain);
       rows.push_back(std::move(row));
     }
     const BoxFields& ref = rows.back().f;  // the last case is the reference
     for (const Row& row : rows) {
       const DeformationStats& d = row.f.stats;
-      std::printf("%s,%g,%g,%d,%zu,%ld,%.6e,%.6e,%.6e,%.6e,%.6e,%zu,%.6e,%.6e,%.6e,%.6e,%zu,%.6e,"
-                  "%.6e,%.6e,%.6e,%.6e\n",
-                  name, row.k.r, row.k.cfl, row.k.member, row.n, row.sub, rel_l2(row.f.conc, ref.conc),
-                  rel_l2(row.f.vol, ref.vol), rel_l2(row.f.speed, ref.speed), row.wall,
-                  row.esteps / row.wall, d.cells, 86400 * d.mean_total, 86400 * d.mean_divergence,
-                  86400 * d.mean_shear, d.lkf_fraction, d.tail_cells, d.tail_exponent,
-                  rel_diff(d.mean_total, ref.stats.mean_total),
-                  rel_diff(d.lkf_fraction, ref.stats.lkf_fraction),
-                  rel_diff(d.tail_exponent, ref.stats.tail_exponent),
-                  rel_l2_defined(row.f.strain.total, ref.strain.total));
+      std::printf(
+          "%s,%g,%g,%d,%zu,%ld,%.6e,%.6e,%.6e,%.6e,%.6e,%zu,%.6e,%.6e,%.6e,%.6e,%zu,%.6e,"
+          "%.6e,%.6e,%.6e,%.6e\n",
+          name, row.k.r, row.k.cfl, row.k.member, row.n, row.sub, rel_l2(row.f.conc, ref.conc),
+          rel_l2(row.f.vol, ref.vol), rel_l2(row.f.speed, ref.speed), row.wall,
+          row.esteps / row.wall, d.cells, 86400 * d.mean_total, 86400 * d.mean_divergence,
+          86400 * d.mean_shear, d.lkf_fraction, d.tail_cells, d.tail_exponent,
+          rel_diff(d.mean_total, ref.stats.mean_total),
+          rel_diff(d.lkf_fraction, ref.stats.lkf_fraction),
+          rel_diff(d.tail_exponent, ref.stats.tail_exponent),
+          rel_l2_defined(row.f.strain.total, ref.strain.total));
     }
     std::fflush(stdout);
   };
@@ -823,10 +827,11 @@ void arctic_basin(const std::string& config, double days, const std::string& onl
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: wp_bench free_drift|two_discs|stefan|bonded_pair [--repeat N]\n"
-                         "       wp_bench box_cyclone [--only radius|cfl|spread] [--dump DIR]\n"
-                         "       wp_bench arctic_basin [--config configs/arctic_basin.yaml] "
-                         "[--days 4] [--only radius|cfl|E]\n");
+    std::fprintf(stderr,
+                 "usage: wp_bench free_drift|two_discs|stefan|bonded_pair [--repeat N]\n"
+                 "       wp_bench box_cyclone [--only radius|cfl|spread] [--dump DIR]\n"
+                 "       wp_bench arctic_basin [--config configs/arctic_basin.yaml] "
+                 "[--days 4] [--only radius|cfl|E]\n");
     return 2;
   }
   const std::string which = argv[1];

@@ -24,8 +24,8 @@ using namespace floes;
 
 namespace {
 
-constexpr int kHalf = 10;        // coupling steps before and after the restart
-constexpr double kStep = 2.0;    // s, the scene's run.coupling_interval
+constexpr int kHalf = 10;      // coupling steps before and after the restart
+constexpr double kStep = 2.0;  // s, the scene's run.coupling_interval
 
 Config scene() {
   static const Schema schema = build_schema();
@@ -106,7 +106,8 @@ TEST(RestartWalls, GluedPullingWallsContinueBitForBit) {
   }
   // C: a fresh Model from the same configuration, restored, N more steps.
   StateBundle sc;
-  const std::vector<double> force_c = continue_from(cfg, mid, [](StateBundle&) {}, &sc);
+  const std::vector<double> force_c = continue_from(
+      cfg, mid, [](StateBundle&) {}, &sc);
   write_restart(end_c, sc);
   // D: the same with the glued sets emptied (as if the state did not hold them).
   const std::vector<double> force_d = continue_from(cfg, mid, [](StateBundle& s) {
@@ -119,14 +120,16 @@ TEST(RestartWalls, GluedPullingWallsContinueBitForBit) {
   ASSERT_EQ(force_d.size(), force_a.size());
   for (std::size_t k = 0; k < force_d.size(); ++k)
     EXPECT_NE(force_d[k], force_a[k]) << "step " << kHalf + k + 1 << " after a re-glue";
-  std::printf("re-glued at the restart: right-wall F_x %.6e N after the first step, %.6e N "
-              "in one go\n", force_d.front(), force_a.front());
+  std::printf(
+      "re-glued at the restart: right-wall F_x %.6e N after the first step, %.6e N "
+      "in one go\n",
+      force_d.front(), force_a.front());
   for (std::size_t k = 0; k < force_a.size(); ++k)
     std::printf("step %zu: right-wall F_x %.17g N (in one go), %.17g N (restarted)\n",
                 kHalf + k + 1, force_a[k], force_c[k]);
-  EXPECT_TRUE(same_bits(force_a, force_c)) << "right-wall reaction after the restart: "
-                                           << force_c.front() << " N, in one go "
-                                           << force_a.front() << " N";
+  EXPECT_TRUE(same_bits(force_a, force_c))
+      << "right-wall reaction after the restart: " << force_c.front() << " N, in one go "
+      << force_a.front() << " N";
   const StateBundle ra = read_restart(end_a), rc = read_restart(end_c);
   EXPECT_EQ(ra.texts, rc.texts);
   EXPECT_EQ(ra.integers, rc.integers);

@@ -45,7 +45,8 @@ void expect_field(const std::vector<double>& u, const std::vector<double>& v, do
   double umax = 0;
   for (std::size_t c = 0; c < u.size(); ++c)
     if (std::isfinite(u[c])) umax = std::max(umax, std::hypot(u[c], v[c]));
-  const double tol = 64 * std::numeric_limits<double>::epsilon() * umax / std::min(kGrid.dx, kGrid.dy);
+  const double tol =
+      64 * std::numeric_limits<double>::epsilon() * umax / std::min(kGrid.dx, kGrid.dy);
   const StrainRateFields f = strain_rate_invariants(kGrid, u, v);
   std::size_t defined = 0;
   for (std::size_t c = 0; c < u.size(); ++c) {
@@ -102,11 +103,12 @@ TEST(Deformation, RigidMotionHasNoDeformation) {
            u, v, holes);
     expect_field(u, v, 0.0, 0.0);  // velocities ~ w x ~ 50 m/s: round-off ~ 1e-16 u/dx
     // combined: rotation + divergence + shear -> only the deformation parts
-    sample([&](double x, double y, double& uu, double& vv) {
-      uu = -w * y + a * x + 0.5 * a * y;
-      vv = w * x + a * y + 0.5 * a * x;
-    },
-           u, v, holes);
+    sample(
+        [&](double x, double y, double& uu, double& vv) {
+          uu = -w * y + a * x + 0.5 * a * y;
+          vv = w * x + a * y + 0.5 * a * x;
+        },
+        u, v, holes);
     expect_field(u, v, 2 * a, a);
   }
 }
