@@ -34,7 +34,25 @@
 #    geostrophic tilt;
 #  - the slab ocean (thermo.ocean: slab, 30 m mixed layer, 2 W m-2 from below): open water
 #    warms in summer (lateral melt) and freezes in autumn into frazil that becomes new
-#    elements.
+#    elements or, in a cell that holds ice, consolidates onto that ice (below).
+#
+# Perennial ice (docs/results/arctic_seasons.md): with the slab ocean alone the first summer
+# melted 84 % of the ice volume (150 km elements) and a 50 km-element year lost the pack's
+# balance. Three choices of the slab ocean, each a correction of a discretisation artefact:
+#  - thermo.frazil_collection_thickness: 0.5 m. Frazil in a lead is herded against the floes
+#    and the lead freezes over at the lead-closing thickness h0 = 0.5 m (Hibler 1979): the
+#    cell's frazil joins the elements in it (volume, and area volume / h0 up to the cell's
+#    open water). Without it a lead waited for one new element's worth of frazil (1 m over
+#    an 18 km disc: ~100 winter days) and stayed open water all winter into the summer.
+#  - thermo.slab_ocean.spill_capped_ice: true. Discs carry their ice area 1.10 times denser
+#    than their hexagonal share; on cells of the element size the remapped ice area
+#    alternates above and below the cell area, and the cap at concentration 1 showed open
+#    water of 3-5 % of the basin in a closed pack, absorbing the summer sun. The excess now
+#    covers the neighbours' open water.
+#  - thermo.slab_ocean.limit_ocean_heat_flux: true. The bulk ocean-to-ice flux
+#    rho_w c_w c_h u* (T_w - T_f) takes at most the mixed layer's heat above freezing per
+#    3-hour step (CICE frzmlt_bottom_lateral); under a storm's u* it took more, supercooling
+#    the layer into frazil while the floes melted from below.
 #
 # Why these numbers (the stable sub-step): the Model's sub-step is
 # cfl sqrt(m_min / (2 k_max)) with m_min the lightest mobile element (rho h pi r^2) and
@@ -138,9 +156,12 @@ thermo:
   slab_ocean:
     mixed_layer_depth: 30 m
     deep_heat_flux: 2 W/m2
+    spill_capped_ice: true        # see "Perennial ice" above
+    limit_ocean_heat_flux: true
   lateral_melt: true
   h_min_new: 1.0 m
   new_element_radius: 18 km
+  frazil_collection_thickness: 0.5 m   # h0, Hibler (1979)
 
 dynamics:
   coriolis: grid_latitude
