@@ -37,8 +37,10 @@
 #    elements or, in a cell that holds ice, consolidates onto that ice (below).
 #
 # Perennial ice (docs/results/arctic_seasons.md): with the slab ocean alone the first summer
-# melted 84 % of the ice volume (150 km elements) and a 50 km-element year lost the pack's
-# balance. Three choices of the slab ocean, each a correction of a discretisation artefact:
+# melted 84 % of the ice volume (150 km elements), and at 50 km elements the leads stayed
+# open all winter (12-13 % open water) and took in the spring sun. Three choices of the slab
+# ocean, each a correction of a discretisation artefact (September then keeps 55 % of the
+# March volume, 2.4-2.5 m mean thickness in March, at 50 km elements):
 #  - thermo.frazil_collection_thickness: 0.5 m. Frazil in a lead is herded against the floes
 #    and the lead freezes over at the lead-closing thickness h0 = 0.5 m (Hibler 1979): the
 #    cell's frazil joins the elements in it (volume, and area volume / h0 up to the cell's
