@@ -27,9 +27,9 @@ constexpr int kDays[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
 
 TEST(ArcticBasinSeasons, CoarseThermodynamicYear) {
   Config c = Config::from_file(schema, FLOES_SOURCE_DIR "/configs/arctic_basin.yaml");
-  for (const char* o : {"packing.radius=100000", "coast.radius=50000",
-                        "thermo.new_element_radius=18000", "contact.model=none",
-                        "forcing.wind.kind=none", "forcing.ocean.kind=none"}) {
+  for (const char* o :
+       {"packing.radius=100000", "coast.radius=50000", "thermo.new_element_radius=18000",
+        "contact.model=none", "forcing.wind.kind=none", "forcing.ocean.kind=none"}) {
     c.set_override(o);
   }
   Model m(c);
@@ -56,8 +56,8 @@ TEST(ArcticBasinSeasons, CoarseThermodynamicYear) {
       vol[month] += v / steps;
       area[month] += a / steps;
     }
-    std::printf("month %2d: mean ice volume %.4e m3, area %.4e m2, thickness %.3f m\n",
-                month + 1, vol[month], area[month], vol[month] / area[month]);
+    std::printf("month %2d: mean ice volume %.4e m3, area %.4e m2, thickness %.3f m\n", month + 1,
+                vol[month], area[month], vol[month] / area[month]);
   }
   const double cumulative = std::fabs((mass1 - mass0) - net) / mass0;
   std::printf("worst step budget %.2e, cumulative %.2e; March %.3f m, Sep/Mar %.3f, Dec/Jan %.3f\n",
