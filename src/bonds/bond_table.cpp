@@ -37,6 +37,7 @@ std::size_t BondTable::add(const ElementStore& e, const Domain& domain, const Bo
   std::size_t a = s.i, b = s.j;
   if (e.id[b] < e.id[a]) std::swap(a, b);
   const IdPair key(e.id[a], e.id[b]);
+  if (lookup_stale_) rebuild_lookup();
   if (lookup_.count(key))
     throw Error("duplicate bond between element ids " + std::to_string(key.lo) + " and " +
                 std::to_string(key.hi));
@@ -173,7 +174,8 @@ std::size_t BondTable::create_by_gap(const ElementStore& e, const Domain& domain
   return created;
 }
 
-void BondTable::rebuild_lookup() {
+void BondTable::rebuild_lookup() const {
+  lookup_stale_ = false;
   lookup_.clear();
   lookup_.reserve(size());
   for (std::size_t k = 0; k < size(); ++k)
@@ -255,7 +257,7 @@ BondTable BondTable::subset(const std::vector<std::uint32_t>& keep,
     t.intact[k] = intact[b];
     for (std::size_t a = 0; a < std::size(src); ++a) (*dst[a])[k] = (*src[a])[b];
   }
-  t.rebuild_lookup();
+  t.lookup_stale_ = true;  // built on the first find(): a window's copy rarely needs it
   return t;
 }
 
@@ -289,6 +291,7 @@ void BondTable::compact() {
 }
 
 std::int64_t BondTable::find(std::int64_t a, std::int64_t b) const {
+  if (lookup_stale_) rebuild_lookup();
   auto it = lookup_.find(IdPair(a, b));
   return it == lookup_.end() ? -1 : static_cast<std::int64_t>(it->second);
 }

@@ -135,8 +135,9 @@ class BondTable {
 
  private:
   void push_back_raw();
-  void rebuild_lookup();
-  std::unordered_map<IdPair, std::uint32_t, IdPairHash> lookup_;
+  void rebuild_lookup() const;
+  mutable std::unordered_map<IdPair, std::uint32_t, IdPairHash> lookup_;
+  mutable bool lookup_stale_ = false;
   std::vector<BondBreakEvent> events_;
   BondBreakCounts counts_;
   std::uint64_t version_ = 0;

@@ -22,7 +22,7 @@ namespace floes {
 namespace {
 
 /// Bump when the names or meaning of the saved entries change.
-constexpr std::int64_t kRestartFormat = 1;
+constexpr std::int64_t kRestartFormat = 2;  // 2: the glued element sets of walls
 
 std::string g17(double v) {
   char b[40];
