@@ -57,7 +57,7 @@ void Model::declare_config(Schema& s) {
   s.add_double("dynamics.max_substep", 3600.0, "s", 1e-9, {},
                "largest dynamics sub-step, also when no pair limits it");
   s.add_double("dynamics.skin_fraction", 0.2, "1", 0.0, 2.0,
-               "Verlet skin as a fraction of the largest element radius");
+               "Verlet skin as a fraction of the largest mobile element radius");
   s.add_double("dynamics.max_speed", 10.0, "m s-1", 0.0, {},
                "instability guard: the run stops when an element moves faster");
   s.add_choice("dynamics.coriolis", "grid_latitude", {"none", "f_plane", "grid_latitude"},
@@ -210,8 +210,15 @@ Model::Model(const Config& cfg, Comm comm) : comm_(std::move(comm)), grid_(Grid:
   scene_edges_.clear();
   scene_edges_.shrink_to_fit();
   if (contact_ && dynamics_on_) {
-    double rmax = 0;
-    for (double r : elements_.radius) rmax = std::max(rmax, r);
+    // The skin covers the motion of the mobile elements; coast elements (half a grid spacing,
+    // often many times the ice elements) would otherwise make it, and the candidate pairs
+    // per element, several times larger.
+    double rmax = 0, rmax_all = 0;
+    for (std::size_t i = 0; i < elements_.size(); ++i) {
+      rmax_all = std::max(rmax_all, elements_.radius[i]);
+      if (!elements_.is_fixed(i)) rmax = std::max(rmax, elements_.radius[i]);
+    }
+    if (rmax == 0) rmax = rmax_all;
     NeighborParams np;
     np.skin = std::max(cfg.get_double("dynamics.skin_fraction") * rmax, 1e-9 * (rmax + 1.0));
     neighbors_ = std::make_unique<NeighborList>(np);
