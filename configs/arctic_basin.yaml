@@ -38,7 +38,8 @@
 #
 # Perennial ice (docs/results/arctic_seasons.md): with the slab ocean alone the first summer
 # melted 84 % of the ice volume (150 km elements), and at 50 km elements the leads stayed
-# open all winter (12-13 % open water) and took in the spring sun. Three choices of the slab
+# open all winter (12-13 % open water) and took in the spring sun (September kept 42 % of
+# the March volume). Three choices of the slab
 # ocean, each a correction of a discretisation artefact (September then keeps 55 % of the
 # March volume, 2.4-2.5 m mean thickness in March, at 50 km elements):
 #  - thermo.frazil_collection_thickness: 0.5 m. Frazil in a lead is herded against the floes
