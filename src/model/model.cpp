@@ -665,12 +665,20 @@ void Model::open_window() {
   const std::size_t n = elements_.size();
   const int nr = comm_.size(), me = comm_.rank();
   const BondTable* bonds = hopkins_ ? &hopkins_->bonds() : nullptr;
-  // Blocks of equal work: an element costs 1, each of its pairs and bonds 1 more.
+  // Blocks of equal work. Per element-step, in units of one element's kick and drift:
+  // a listed pair kWorkPair (a distance test, a contact force when touching), an intact bond
+  // kWorkBond (the bond mechanics); each shared half and half by its two elements. Counting
+  // a pair like a bond overweighted coast elements (many pairs, no bonds) by ~2.5x.
+  constexpr double kWorkPair = 0.5, kWorkBond = 3.0;
   std::vector<double> work(n, 1.0);
-  for (std::size_t k = 0; k < fp.size(); ++k) work[fp.i[k]] += 1.0, work[fp.j[k]] += 1.0;
+  for (std::size_t k = 0; k < fp.size(); ++k) {
+    work[fp.i[k]] += 0.5 * kWorkPair;
+    work[fp.j[k]] += 0.5 * kWorkPair;
+  }
   if (bonds)
     for (std::size_t b = 0; b < bonds->size(); ++b)
-      if (bonds->intact[b]) work[bonds->i[b]] += 1.0, work[bonds->j[b]] += 1.0;
+      if (bonds->intact[b])
+        work[bonds->i[b]] += 0.5 * kWorkBond, work[bonds->j[b]] += 0.5 * kWorkBond;
   const std::vector<std::size_t> off = weighted_block_offsets(work, nr);
   std::vector<int> owner(n);
   for (int r = 0; r < nr; ++r)
