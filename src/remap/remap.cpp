@@ -136,8 +136,9 @@ void RemapWeights::build(const Grid& grid, const ElementStore& st, const RemapPa
       if (params.unmapped == UnmappedPolicy::Error)
         throw Error("remap: " + where(st, e) +
                     " covers no ocean cell of the grid (it is outside the grid or entirely "
-                    "over land); check the initial ice placement, the land mask and the coast "
-                    "elements, or set the remap to skip such elements");
+                    "over land); check the initial ice placement and the land mask, and keep "
+                    "coast elements with a contact model (coast.enabled, contact.model: with "
+                    "contact.model none nothing stops ice drifting onto land)");
       unmapped_ids_.push_back(st.id[e]);
       continue;
     }
