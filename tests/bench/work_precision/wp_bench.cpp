@@ -27,7 +27,7 @@
 //                                       and sithick on the scene's ocean cells vs the finest run
 //                                       (r = 17.7 km, cfl 0.15); wall and CPU time.
 //                                       Single runs (~15 CPU-min at --days 4).
-//   wp_bench box_cyclone [--only radius|cfl|spread] [--dump DIR]
+//   wp_bench box_cyclone [--only radius|cfl|kn|spread] [--dump DIR]
 //                                       D10 (configs/box_cyclone.yaml) through the Model, 2
 //                                       days: element radius 8 -> 2.83 km at cfl 0.15, and
 //                                       cfl 0.5 -> 0.01 at r = 8 km; errors: relative L2 of
@@ -438,21 +438,21 @@ constexpr int kBoxWindowHours = 6;
 constexpr int kBoxWindows = 4;  // hours 24-30, 30-36, 36-42, 42-48
 const DeformationGrid kBoxGrid{64, 64, 8e3, 8e3};
 
-BoxFields box_cyclone_run(double r, double cfl, int member, double& wall, long& substeps,
-                          std::size_t& n, double& esteps) {
+BoxFields box_cyclone_run(double r, double cfl, int member, double kn, double& wall,
+                          long& substeps, std::size_t& n, double& esteps) {
   char yaml[2048];
   std::snprintf(yaml, sizeof yaml,
                 "grid: {nx: 64, ny: 64, dx: 8 km, dy: 8 km}\n"
                 "packing: {kind: file, file: %s}\n"
                 "walls: {left: {enabled: true}, right: {enabled: true}, bottom: {enabled: true}, "
-                "top: {enabled: true}, kn: 1e7, damping_ratio: 0.5, mu: 0.5}\n"
+                "top: {enabled: true}, kn: %.17g, damping_ratio: 0.5, mu: 0.5}\n"
                 "thermo: {model: none}\n"
                 "forcing: {wind: {kind: cyclone, center: [256 km, 256 km], center_velocity: "
                 "[51.2 km/day, 51.2 km/day], speed_scale: 30, s0: 1e-5, decay_radius: 100 km, "
                 "convergence_angle: 72}, ocean: {kind: gyre, gyre_speed: 0.01}}\n"
                 "dynamics: {coriolis: f_plane, latitude: 90, tilt: none, cfl: %.17g}\n"
-                "contact: {model: hooke, hooke: {kn: 1e7, damping_ratio: 0.5, mu: 0.5}}\n",
-                box_cyclone_file(r, member).c_str(), cfl);
+                "contact: {model: hooke, hooke: {kn: %.17g, damping_ratio: 0.5, mu: 0.5}}\n",
+                box_cyclone_file(r, member).c_str(), kn, cfl, kn);
   Model m(make_config(yaml));
   const std::size_t ncell = static_cast<std::size_t>(kBoxGrid.nx) * kBoxGrid.ny;
   std::vector<double> su(ncell, 0.0), sv(ncell, 0.0), sc(ncell, 0.0);
@@ -563,10 +563,11 @@ void box_cyclone(const std::string& only, const std::string& dump) {
       "wall_s,element_steps_per_s,"
       "def_cells,def_mean_per_day,def_mean_div_per_day,def_mean_shear_per_day,lkf_fraction,"
       "tail_cells,tail_exponent,def_mean_rel_err,lkf_fraction_rel_err,tail_exponent_rel_err,"
-      "def_total_rel_l2\n");
+      "def_total_rel_l2,kn_n_per_m\n");
   struct Case {
     double r, cfl;
     int member;
+    double kn = 1e7;  // contact and wall stiffness, N m-1 (the scene's)
   };
   struct Row {
     Case k;
@@ -579,7 +580,7 @@ void box_cyclone(const std::string& only, const std::string& dump) {
     std::vector<Row> rows;
     for (const Case& k : cases) {
       Row row{k, 0, 0, 0, 0, {}};
-      row.f = box_cyclone_run(k.r, k.cfl, k.member, row.wall, row.sub, row.n, row.esteps);
+      row.f = box_cyclone_run(k.r, k.cfl, k.member, k.kn, row.wall, row.sub, row.n, row.esteps);
       std::fprintf(stderr,
                    "%s r %g cfl %g member %d: %zu elements, %.1f s, <eps> %.4f day-1, "
                    "LKF %.3f, alpha %.3f\n",
@@ -593,7 +594,7 @@ void box_cyclone(const std::string& only, const std::string& dump) {
       const DeformationStats& d = row.f.stats;
       std::printf(
           "%s,%g,%g,%d,%zu,%ld,%.6e,%.6e,%.6e,%.6e,%.6e,%zu,%.6e,%.6e,%.6e,%.6e,%zu,%.6e,"
-          "%.6e,%.6e,%.6e,%.6e\n",
+          "%.6e,%.6e,%.6e,%.6e,%g\n",
           name, row.k.r, row.k.cfl, row.k.member, row.n, row.sub, rel_l2(row.f.conc, ref.conc),
           rel_l2(row.f.vol, ref.vol), rel_l2(row.f.speed, ref.speed), row.wall,
           row.esteps / row.wall, d.cells, 86400 * d.mean_total, 86400 * d.mean_divergence,
@@ -601,7 +602,7 @@ void box_cyclone(const std::string& only, const std::string& dump) {
           rel_diff(d.mean_total, ref.stats.mean_total),
           rel_diff(d.lkf_fraction, ref.stats.lkf_fraction),
           rel_diff(d.tail_exponent, ref.stats.tail_exponent),
-          rel_l2_defined(row.f.strain.total, ref.strain.total));
+          rel_l2_defined(row.f.strain.total, ref.strain.total), row.k.kn);
     }
     std::fflush(stdout);
   };
@@ -615,6 +616,12 @@ void box_cyclone(const std::string& only, const std::string& dump) {
                               {8000, 0.05, 0},
                               {8000, 0.02, 0},
                               {8000, 0.01, 0}});
+  if (only.empty() || only == "kn")  // stiffness (contacts and walls), r = 8 km, cfl 0.15
+    sweep("box_cyclone_kn", {{8000, 0.15, 0, 1e6},
+                             {8000, 0.15, 0, 3e6},
+                             {8000, 0.15, 0, 1e7},
+                             {8000, 0.15, 0, 3e7},
+                             {8000, 0.15, 0, 1e8}});
   if (only.empty() || only == "spread") {
     for (const auto& [r, cfl] : std::vector<std::pair<double, double>>{
              {8000, 0.15}, {4000, 0.15}, {2828, 0.15}, {8000, 0.01}}) {
@@ -829,7 +836,7 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: wp_bench free_drift|two_discs|stefan|bonded_pair [--repeat N]\n"
-                 "       wp_bench box_cyclone [--only radius|cfl|spread] [--dump DIR]\n"
+                 "       wp_bench box_cyclone [--only radius|cfl|kn|spread] [--dump DIR]\n"
                  "       wp_bench arctic_basin [--config configs/arctic_basin.yaml] "
                  "[--days 4] [--only radius|cfl|E]\n");
     return 2;
