@@ -68,13 +68,16 @@ fi
 variant() {  # name, extra --set arguments...
   local name="$1"; shift
   "$RUN" "$CFG" "${SETS[@]}" "$@" --days "$DAYS" > "$WORK/$name.csv" 2> "$WORK/$name.log" \
-    || { echo "bench_p3: variant $name failed:"; cat "$WORK/$name.log"; exit 1; }
+    || { echo "bench_p3: variant $name failed:"; cat "$WORK/$name.log"; return 1; }
 }
-variant all
-variant nobonds --set contact.hopkins.initial_bonds=none
-variant nodrag --set dynamics.ocean_drag=false
-variant nothermo --set thermo.model=none
-variant nocontact --set contact.model=none
+variant all || exit 1
+variant nobonds --set contact.hopkins.initial_bonds=none || exit 1
+variant nodrag --set dynamics.ocean_drag=false || exit 1
+variant nothermo --set thermo.model=none || exit 1
+# Without contacts nothing stops ice drifting onto land, and the remap then stops the run
+# (arctic_basin within days): that variant is reported when it finishes, not needed for the
+# shares.
+variant nocontact --set contact.model=none || { echo "bench_p3: (contact none skipped)"; rm -f "$WORK/nocontact.csv"; }
 FLOES_WALL="$(sed -n 's/.*wall time \([0-9.]*\) s.*/\1/p' "$WORK/floes1.log")"
 /usr/bin/python3 - "$WORK" "$DAYS" "$FLOES_WALL" <<'EOF'
 import csv, sys
@@ -82,11 +85,15 @@ work, days, floes_wall = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
 def last(name):
     rows = list(csv.DictReader(open(f"{work}/{name}.csv")))
     return {k: float(v) for k, v in rows[-1].items()}
-a, nb, nd, nt, nc = (last(n) for n in ("all", "nobonds", "nodrag", "nothermo", "nocontact"))
+import os
+a, nb, nd, nt = (last(n) for n in ("all", "nobonds", "nodrag", "nothermo"))
+nc = last("nocontact") if os.path.exists(f"{work}/nocontact.csv") else None
 sypd = lambda r: days / 365.0 / (r["wall_s"] / 86400.0)
 print(f"  scene_run (no output): elements {int(a['elements'])}, sub-steps {int(a['substeps'])}, "
       f"wall {a['wall_s']:.1f} s, {sypd(a):.1f} SYPD")
 for n, r in (("no bonds", nb), ("no ocean drag", nd), ("thermo none", nt), ("contact none", nc)):
+    if r is None:
+        continue
     print(f"    variant {n:14s}: wall {r['wall_s']:7.2f} s, {sypd(r):7.1f} SYPD, "
           f"sub-steps {int(r['substeps'])}, elements {int(r['elements'])}")
 total = floes_wall
