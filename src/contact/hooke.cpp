@@ -198,9 +198,7 @@ RangeFn range_fn(Isa isa, bool shift) {
 }  // namespace
 
 void HookeContact::check_aligned(const PairList& pairs) const {
-  if (!tracking_ || xi_x_.size() != pairs.size() || m_eff_.size() != pairs.size()) {
-    throw std::logic_error("HookeContact: on_rebuild was not called for this pair list");
-  }
+  check_aligned_size(pairs.size());
 }
 
 void HookeContact::add_forces(ElementStore& e, const PairList& pairs, const Domain& domain,
@@ -251,7 +249,7 @@ std::unique_ptr<ContactModel> HookeContact::localize(const ElementStore&, const 
 }
 
 void HookeContact::check_aligned_size(std::size_t n) const {
-  if (!tracking_ || m_eff_.size() != n || xi_y_.size() != n) {
+  if (!tracking_ || xi_x_.size() != n || xi_y_.size() != n || m_eff_.size() != n) {
     throw std::logic_error("HookeContact: on_rebuild was not called for this pair list");
   }
 }
