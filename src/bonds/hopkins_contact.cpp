@@ -663,7 +663,6 @@ void HopkinsContact::after_substep(ElementStore& e, const PairList& pairs, const
                                    double dt) {
   time_ += dt;
   if (!p_.ridging || hist_.size() != pairs.size()) return;
-  const std::size_t np = pairs.size();
   const bool shifts = pairs.has_shifts();
   const std::uint32_t substep = window_substep_++;
   bool any = false;
@@ -698,33 +697,71 @@ void HopkinsContact::after_substep(ElementStore& e, const PairList& pairs, const
     else if (owned_[std::min(i, j)])  // the canonical pair (LocalView::canonical)
       ridge_log_.push_back({substep, pair_full_[k], dA});  // replayed in the serial order
   }
-  // In a window every rank takes part in the halo exchange below, ridging or not.
-  if (!any && !halo_) return;
-  if (!any) dA_.assign(e.size(), 0.0);
-  dr_.assign(e.size(), 0.0);
-  for (std::size_t n = 0; n < e.size(); ++n) {
-    if (dA_[n] == 0) continue;
-    if (window_ && !owned_[n]) continue;  // a ghost's loss is its owner's to compute
-    const double a = e.ice_area[n] - dA_[n];
-    if (!(a > 0))
-      throw InstabilityError("ridging removed all ice area of element id " +
-                             std::to_string(e.id[n]) + " (area " + std::to_string(e.ice_area[n]) +
-                             " m2, loss " + std::to_string(dA_[n]) +
-                             " m2 in one sub-step): reduce the sub-step (dynamics.cfl) or raise "
-                             "contact.hopkins.c_r");
-    e.ice_area[n] = a;  // ice and snow volume unchanged: thickness grows
-    const double r = std::sqrt(e.eta[n] * a / constants::kPi);
-    dr_[n] = e.radius[n] - r;
-    e.radius[n] = r;
+  if (!any) return;
+  if (window_) {
+    // Owned footprints now (the next half kick reads the owned masses). The ghosts' come with
+    // the next sub-step's position halo (deferred_halo_fields); the pairs' plastic overlaps
+    // wait for them (after_halo). No message of its own: one halo per sub-step.
+    if (dr_.size() != e.size()) dr_.assign(e.size(), 0.0);
+    for (std::size_t n = 0; n < e.size(); ++n) {
+      if (dA_[n] == 0 || !owned_[n]) continue;  // a ghost's loss is its owner's to compute
+      dr_[n] = shrink_footprint(e, n, dA_[n]);
+      e.derive_mass(n);
+    }
+    ridged_here_ = true;
+    return;
   }
-  if (halo_) halo_({&e.ice_area, &e.radius, &dr_});  // ghosts: their owners' new footprints
+  dr_.assign(e.size(), 0.0);
+  for (std::size_t n = 0; n < e.size(); ++n)
+    if (dA_[n] != 0) dr_[n] = shrink_footprint(e, n, dA_[n]);
+  adjust_plastic_overlaps(pairs);
+  e.update_mass();
+}
+
+double HopkinsContact::shrink_footprint(ElementStore& e, std::size_t n, double dA) {
+  const double a = e.ice_area[n] - dA;
+  if (!(a > 0))
+    throw InstabilityError("ridging removed all ice area of element id " + std::to_string(e.id[n]) +
+                           " (area " + std::to_string(e.ice_area[n]) + " m2, loss " +
+                           std::to_string(dA) +
+                           " m2 in one sub-step): reduce the sub-step (dynamics.cfl) or raise "
+                           "contact.hopkins.c_r");
+  e.ice_area[n] = a;  // ice and snow volume unchanged: thickness grows
+  const double r = std::sqrt(e.eta[n] * a / constants::kPi);
+  const double dr = e.radius[n] - r;
+  e.radius[n] = r;
+  return dr;
+}
+
+void HopkinsContact::adjust_plastic_overlaps(const PairList& pairs) {
   // the radii took up part of the plastic overlap: keep each pair's elastic overlap unchanged
-  for (std::size_t k = 0; k < np; ++k) {
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
     HopkinsContactHistory& h = hist_[k];
     if (h.delta_p <= 0) continue;
     h.delta_p = std::max(0.0, h.delta_p - dr_[pairs.i[k]] - dr_[pairs.j[k]]);
   }
-  e.update_mass();
+}
+
+std::vector<std::vector<double>*> HopkinsContact::deferred_halo_fields(ElementStore& e) {
+  if (!window_ || !p_.ridging) return {};
+  if (dr_.size() != e.size()) dr_.assign(e.size(), 0.0);
+  return {&e.ice_area, &e.radius, &dr_};
+}
+
+void HopkinsContact::after_halo(ElementStore& e, const PairList& pairs) {
+  if (!window_ || !p_.ridging || hist_.size() != pairs.size()) return;
+  // Ghosts: footprints and masses as their owners left them (the same function of the same
+  // values, so recomputing an unchanged ghost's mass gives its bits again).
+  bool ghost_ridged = false;
+  for (std::size_t n = 0; n < e.size(); ++n) {
+    if (owned_[n]) continue;
+    e.derive_mass(n);
+    ghost_ridged = ghost_ridged || dr_[n] != 0;
+  }
+  if (!ridged_here_ && !ghost_ridged) return;
+  adjust_plastic_overlaps(pairs);
+  std::fill(dr_.begin(), dr_.end(), 0.0);  // sent as zero until the next ridging
+  ridged_here_ = false;
 }
 
 namespace {

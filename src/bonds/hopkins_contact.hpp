@@ -85,6 +85,8 @@ class HopkinsContact final : public ContactModel {
                    const LocalView& view, std::vector<char>& out) const override;
   void unpack_window(const ElementStore& full_elements, const PairList& full_pairs,
                      const std::vector<std::vector<char>>& packed) override;
+  std::vector<std::vector<double>*> deferred_halo_fields(ElementStore& local_elements) override;
+  void after_halo(ElementStore& local_elements, const PairList& local_pairs) override;
 
   /// Initial bonds of a random packing: every pair with gap below bond_gap * min(r_i, r_j),
   /// width 2 min(r_i, r_j). Returns the number created.
@@ -204,6 +206,10 @@ class HopkinsContact final : public ContactModel {
   // scratch
   mutable std::vector<double> cos_, sin_;  // cos, sin of each element's angle (scratch)
   std::vector<double> dA_, dr_;
+  // ridging: one element's footprint shrinks by dA (returns the radius change); the pairs'
+  // plastic overlaps take up the radius changes dr_
+  static double shrink_footprint(ElementStore& e, std::size_t n, double dA);
+  void adjust_plastic_overlaps(const PairList& pairs);
   // 1 for a block of bonds that are all intact with chi1 = 0, chi2 = 1 (derived from the table;
   // valid while flags_valid_ and bonds_.version() == flags_version_; cleared when a span moves)
   std::vector<std::uint8_t> block_full_;
@@ -223,6 +229,7 @@ class HopkinsContact final : public ContactModel {
   std::vector<std::uint32_t> pair_full_;  // local pair -> full pair index
   std::vector<std::uint8_t> owned_;       // local element owned by this rank
   std::uint32_t window_substep_ = 0;
+  bool ridged_here_ = false;  // owned footprints changed since the last after_halo()
   struct RidgeLog {
     std::uint32_t substep, full_pair;
     double dA;

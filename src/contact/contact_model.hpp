@@ -5,8 +5,6 @@
 // global-id pair so it survives neighbor rebuilds, reordering and migration.
 #include <cstddef>
 #include <cstdint>
-#include <functional>
-#include <initializer_list>
 #include <memory>
 #include <string_view>
 #include <vector>
@@ -31,10 +29,6 @@ struct LocalView {
   /// is canonical for each pair and bond of the full problem.
   bool canonical(std::uint32_t a, std::uint32_t b) const { return (*owned)[a < b ? a : b] != 0; }
 };
-
-/// Refreshes, on every rank, the ghost copies of the listed per-element arrays of the local
-/// store from their owners (a collective call: every rank calls it at the same point).
-using HaloExchange = std::function<void(std::initializer_list<std::vector<double>*>)>;
 
 class ContactModel {
  public:
@@ -75,11 +69,16 @@ class ContactModel {
   /// that this model holds what the serial run would.
   virtual void unpack_window(const ElementStore& full_elements, const PairList& full_pairs,
                              const std::vector<std::vector<char>>& packed) {}
-  /// A halo exchange for after_substep on a local copy (unset: serial, no ghosts).
-  void set_halo(HaloExchange h) { halo_ = std::move(h); }
-
- protected:
-  HaloExchange halo_;
+  /// On a local copy: per-element arrays of the local store that after_substep changed for
+  /// owned elements and that the ghosts need before the next forces (ridged footprints). The
+  /// Model sends them with the next sub-step's position halo (one message per neighbouring
+  /// rank and sub-step) and at the close of the window, then calls after_halo(). Empty: none.
+  virtual std::vector<std::vector<double>*> deferred_halo_fields(ElementStore& local_elements) {
+    return {};
+  }
+  /// On a local copy, after the halo that carried deferred_halo_fields(): finish what depends
+  /// on the ghosts' new values (every rank calls it at the same point).
+  virtual void after_halo(ElementStore& local_elements, const PairList& local_pairs) {}
 };
 
 }  // namespace floes

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "core/calendar.hpp"
 #include "core/config.hpp"
@@ -111,6 +112,23 @@ int run_scene(const Config& cfg, const RunOptions& opt) {
   output.finish(model, !restart.wrote_at_end());
   const auto t1 = Clock::now();
   const double wall = std::chrono::duration<double>(t1 - t0).count();
+  // The ranks' spread of the dynamics stages (collective: every rank takes part): a wide
+  // spread of forces is load imbalance, halo time is messages plus waits for slower ranks.
+  std::optional<std::string> spread;
+  if (model.comm().parallel()) {
+    const StageTimes& tm = model.stage_times();
+    char buf[320];
+    auto mm = [&model](double v) { return std::pair{model.comm().min(v), model.comm().max(v)}; };
+    const auto [f0, f1] = mm(tm.forces);
+    const auto [i0, i1] = mm(tm.integrate);
+    const auto [h0, h1] = mm(tm.halo);
+    const auto [n0, n1] = mm(tm.neighbors);
+    std::snprintf(buf, sizeof buf,
+                  "floes: per rank (min-max): forces %.2f-%.2f s, integrate %.2f-%.2f s (halo "
+                  "messages and waits %.2f-%.2f s), neighbors %.2f-%.2f s\n",
+                  f0, f1, i0, i1, h0, h1, n0, n1);
+    spread = buf;
+  }
   if (!opt.quiet && root) {
     const ModelStats& st = model.stats();
     const double sypd = wall > 0 ? model.time() / seconds_per_year(calendar) / (wall / 86400.0) : 0;
@@ -126,9 +144,9 @@ int run_scene(const Config& cfg, const RunOptions& opt) {
       if (model.decomposed()) {
         std::printf(
             "floes: %d MPI ranks (decomposed dynamics: owned elements and ghosts between "
-            "rebuilds), %lld owner changes at %lld neighbor rebuilds\n",
+            "rebuilds), %lld owner changes at %lld neighbor rebuilds and %lld rebalances\n",
             model.comm().size(), static_cast<long long>(st.owner_changes),
-            static_cast<long long>(st.neighbor_builds));
+            static_cast<long long>(st.neighbor_builds), static_cast<long long>(st.rebalances));
       } else if (model.split_kicks()) {
         std::printf("floes: %d MPI ranks (replicated state, implicit half kicks in blocks), %lld "
                     "owner changes at %lld neighbor rebuilds\n",
@@ -153,6 +171,7 @@ int run_scene(const Config& cfg, const RunOptions& opt) {
                   tt, pc(tm.import), pc(tm.forcing), pc(tm.thermo), pc(tm.neighbors),
                   pc(tm.forces), pc(tm.integrate), pc(tm.remap), pc(tm.export_));
     }
+    if (spread) std::printf("%s", spread->c_str());
     for (const auto& f : output.files()) std::printf("floes: wrote %s\n", f.c_str());
     for (const auto& f : restart.files()) std::printf("floes: wrote %s\n", f.c_str());
   }

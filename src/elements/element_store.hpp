@@ -64,6 +64,8 @@ class ElementStore {
 
   /// Recompute mass and inertia of every element from V, V_s, A, r (after thermo/ridging).
   void update_mass();
+  /// The same for element i alone (update_mass() is this for every element).
+  void derive_mass(std::size_t i);
   /// Recompute radius from ice area: r = sqrt(eta A / pi) (PHYSICS §1).
   void update_radius_from_area();
   void set_mass_params(const MassParams& p) { mass_params_ = p; }
@@ -84,7 +86,6 @@ class ElementStore {
   void clear_forces();
 
  private:
-  void derive_mass(std::size_t i);
   MassParams mass_params_;
   std::int64_t next_id_ = 0;
 };

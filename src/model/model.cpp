@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <sstream>
 
 #include "bonds/hopkins_contact.hpp"
@@ -20,6 +21,8 @@ namespace floes {
 
 namespace {
 using StageClock = std::chrono::steady_clock;
+constexpr int kBalanceCheck = 50;  // sub-steps between two balance checks in a window
+
 /// Add the time since t to acc (s) and restart t: one clock read per stage boundary.
 inline void lap(StageClock::time_point& t, double& acc) {
   const auto now = StageClock::now();
@@ -51,6 +54,12 @@ void Model::declare_config(Schema& s) {
                "ghost copies of their neighbours, between neighbor rebuilds) or replicated "
                "(every rank does every pair; only the implicit drag kicks are split). Both "
                "give the serial answer bit for bit");
+  s.add_choice("parallel.balance", "measured", {"measured", "model"},
+               "decomposed dynamics: how the blocks of equal work are found. model: a cost "
+               "model (element 1, listed pair 0.5, intact bond 3); measured: that model "
+               "corrected by each rank's measured busy time per unit of work, learnt at every "
+               "window close, and the window reopened mid-step when the imbalance costs more "
+               "than reopening. The answer is the same bit for bit either way");
   s.add_bool("dynamics.enabled", true, "integrate element motion (false: thermodynamics only)");
   s.add_double("dynamics.cfl", 0.15, "1", 1e-3, 0.5,
                "C_dt in dt_stable = C_dt min sqrt(m_red / k_pair) (PHYSICS §2)");
@@ -226,6 +235,7 @@ Model::Model(const Config& cfg, Comm comm) : comm_(std::move(comm)), grid_(Grid:
   windowed_ = comm_.parallel() && neighbors_ && walls_.empty() &&
               cfg.get_string("parallel.dynamics") == "decomposed" &&
               (contact == "hooke" || contact == "hopkins");
+  measured_balance_ = cfg.get_string("parallel.balance") == "measured";
   if (dynamics_on_ && elements_.size() > 0) {
     sample_forcing();
     tau_ocean_x_.assign(elements_.size(), 0.0);
@@ -497,6 +507,7 @@ void Model::rebuild_neighbors() {
     permute(tau_air_y_);
     permute(tau_ocean_x_);
     permute(tau_ocean_y_);
+    permute(balance_);
     thermo_->permute_elements(perm);
   }
   contact_->on_rebuild(elements_, neighbors_->pairs());
@@ -555,8 +566,13 @@ void Model::run_dynamics(double dt_couple) {
       // Decomposed: this rank's owned elements, then their ghosts from their owners.
       half_kick(kick_kind_, ocean_, kick_arrays(), 0.5 * dt);
       moved = drift_range(win_.e, win_.own_lo, win_.own_hi, dt);
-      halo_max({&win_.e.x, &win_.e.y, &win_.e.theta, &win_.e.vx, &win_.e.vy, &win_.e.omega},
-               &moved);  // and the largest step of all ranks
+      // Ghost positions and velocities, what the contact model deferred from the last
+      // sub-step (ridged footprints), and the largest step of all ranks: one message.
+      std::vector<std::vector<double>*> f = {&win_.e.x,  &win_.e.y,  &win_.e.theta,
+                                             &win_.e.vx, &win_.e.vy, &win_.e.omega};
+      for (std::vector<double>* a : win_.contact->deferred_halo_fields(win_.e)) f.push_back(a);
+      halo_max(f, &moved);
+      win_.contact->after_halo(win_.e, win_.pairs);
     } else {
       kick_blocks(kick_arrays(), 0.5 * dt);
       gather_velocities();  // the drift and the forces read every element's velocity
@@ -604,6 +620,17 @@ void Model::run_dynamics(double dt_couple) {
     else if (contact_)
       contact_->after_substep(elements_, neighbors_->pairs(), domain_, dt);
     lap(t, times_.forces);
+    if (win_.open) {
+      ++win_.substeps;
+      if (win_.substeps % kBalanceCheck == 0 && rebalance_pays(nsub - s - 1)) {
+        close_window();              // learns the measured balance
+        rebuild_perm_.assign(n, 0);  // same order: count the owner changes of the new blocks
+        std::iota(rebuild_perm_.begin(), rebuild_perm_.end(), std::size_t{0});
+        open_window();
+        ++stats_.rebalances;
+      }
+      lap(t, times_.neighbors);
+    }
   }
   if (win_.open) {
     close_window();
@@ -660,6 +687,7 @@ KickArrays Model::window_kick_arrays() {
 }
 
 void Model::open_window() {
+  const auto t_open = StageClock::now();
   Window& w = win_;
   const PairList& fp = neighbors_->pairs();
   const std::size_t n = elements_.size();
@@ -679,6 +707,10 @@ void Model::open_window() {
     for (std::size_t b = 0; b < bonds->size(); ++b)
       if (bonds->intact[b])
         work[bonds->i[b]] += 0.5 * kWorkBond, work[bonds->j[b]] += 0.5 * kWorkBond;
+  if (measured_balance_) {
+    if (balance_.size() != n) balance_.assign(n, 1.0);  // elements came or went: start over
+    for (std::size_t k = 0; k < n; ++k) work[k] *= balance_[k];
+  }
   const std::vector<std::size_t> off = weighted_block_offsets(work, nr);
   std::vector<int> owner(n);
   for (int r = 0; r < nr; ++r)
@@ -788,17 +820,37 @@ void Model::open_window() {
   if (fp.shifted_begin >= fp.size()) pl.shifted_begin = pl.size();
   w.contact = contact_->localize(elements_, fp, w.e, w.pairs, w.view());
   if (!w.contact) throw std::logic_error("Model: the contact model has no decomposed form");
-  w.contact->set_halo([this](std::initializer_list<std::vector<double>*> a) { halo(a); });
   w.send_buf.resize(nr);
   w.recv_buf.resize(nr);
+  w.work_owned = 0;
+  for (std::size_t k = off[me]; k < off[me + 1]; ++k) w.work_owned += work[k];
+  w.busy_open = w.busy_check = busy_seconds();
+  w.substeps = 0;
+  w.open_seconds = std::chrono::duration<double>(StageClock::now() - t_open).count();
   w.open = true;
 }
 
-void Model::halo(std::initializer_list<std::vector<double>*> arrays) {
-  halo_max(arrays, nullptr);
+bool Model::rebalance_pays(int substeps_left) {
+  if (!measured_balance_ && !rebalance_always_) return false;
+  Window& w = win_;
+  const double busy = busy_seconds();
+  const std::vector<double> mine = {busy - w.busy_check, w.open_seconds};
+  w.busy_check = busy;
+  const std::vector<double> t = comm_.allgatherv(mine);  // the same values on every rank
+  double mx = 0, sum = 0, reopen = 0;
+  for (std::size_t r = 0; r + 1 < t.size(); r += 2) {
+    mx = std::max(mx, t[r]);
+    sum += t[r];
+    reopen = std::max(reopen, t[r + 1]);
+  }
+  const double mean = sum / comm_.size();
+  // What the slowest rank's lead costs the others over the rest of the step, against
+  // closing (about as long as opening) and reopening.
+  const double loss = (mx - mean) / kBalanceCheck * substeps_left;
+  return rebalance_always_ || (mx > 1.03 * mean && loss > 2.0 * (2.0 * reopen));
 }
 
-void Model::halo_max(std::initializer_list<std::vector<double>*> arrays, double* vmax) {
+void Model::halo_max(const std::vector<std::vector<double>*>& arrays, double* vmax) {
   Window& w = win_;
   const std::size_t na = arrays.size();
   // The maximum rides on the halo messages when every rank sends to every other; otherwise
@@ -815,7 +867,9 @@ void Model::halo_max(std::initializer_list<std::vector<double>*> arrays, double*
     if (extra) sb[q] = *vmax;
     w.recv_buf[r].resize(na * w.recv[r].size() + extra);
   }
+  auto t = StageClock::now();
   comm_.exchange(w.send_buf, w.recv_buf);
+  lap(t, times_.halo);
   double m = vmax ? *vmax : 0.0;
   for (std::size_t r = 0; r < w.recv.size(); ++r) {
     const std::vector<double>& rb = w.recv_buf[r];
@@ -833,6 +887,13 @@ void Model::halo_max(std::initializer_list<std::vector<double>*> arrays, double*
 void Model::close_window() {
   Window& w = win_;
   if (!w.open) return;
+  // 0. What the contact model deferred from the last sub-step reaches the ghosts (the
+  // canonical state of a pair with a ghost may depend on it).
+  const std::vector<std::vector<double>*> deferred = w.contact->deferred_halo_fields(w.e);
+  if (!deferred.empty()) {
+    halo_max(deferred, nullptr);
+    w.contact->after_halo(w.e, w.pairs);
+  }
   // 1. The owned blocks of what the dynamics changes, then every block on every rank.
   const std::size_t lo = w.offsets[comm_.rank()];
   std::vector<double*> full;
@@ -860,6 +921,27 @@ void Model::close_window() {
   }
   contact_->unpack_window(elements_, neighbors_->pairs(), packed);
   w.contact.reset();
+  // 3. Measured balance: each rank's busy seconds per unit of modelled work in this window
+  // corrects the work of the elements it owned, for the next blocks. The decision uses the
+  // gathered values, so every rank takes the same one.
+  if (measured_balance_ && balance_.size() == elements_.size()) {
+    const std::vector<double> mine_t = {busy_seconds() - w.busy_open, w.work_owned,
+                                        static_cast<double>(w.substeps)};
+    const std::vector<double> t = comm_.allgatherv(mine_t);
+    double busy = 0, work = 0;
+    for (std::size_t r = 0; r + 2 < t.size(); r += 3) busy += t[r], work += t[r + 1];
+    constexpr double kMinSubsteps = 20, kTolerance = 0.02;
+    if (t.size() > 2 && t[2] >= kMinSubsteps && busy > 0 && work > 0) {
+      for (int r = 0; r < comm_.size(); ++r) {
+        const double bt = t[3 * r], wk = t[3 * r + 1];
+        if (!(wk > 0)) continue;
+        const double f = std::clamp((bt / wk) / (busy / work), 0.5, 2.0);
+        if (std::abs(f - 1.0) <= kTolerance) continue;
+        for (std::size_t k = w.offsets[r]; k < w.offsets[r + 1]; ++k)
+          balance_[k] = std::clamp(balance_[k] * f, 0.125, 8.0);
+      }
+    }
+  }
   w.open = false;
 }
 

@@ -35,6 +35,9 @@ struct ModelStats {
   // On several ranks: elements that changed owner (their block of the element order) at a
   // neighbor rebuild, summed over rebuilds (0 on one rank).
   std::int64_t owner_changes = 0;
+  // Decomposed dynamics: windows closed and reopened inside a coupling step because the
+  // ranks' measured busy times drifted apart (parallel.balance = measured).
+  std::int64_t rebalances = 0;
   std::int64_t elements_created = 0;  // by thermodynamics (frazil), summed over steps
   std::int64_t elements_removed = 0;
   int last_substeps = 0;        // sub-steps of the last coupling step
@@ -48,6 +51,9 @@ struct ModelStats {
 struct StageTimes {
   double import = 0, forcing = 0, thermo = 0, neighbors = 0, forces = 0, integrate = 0,
          remap = 0, export_ = 0;
+  /// Inside integrate and forces (not in total()): the decomposed dynamics' halo messages,
+  /// waits for slower ranks included.
+  double halo = 0;
   double total() const {
     return import + forcing + thermo + neighbors + forces + integrate + remap + export_;
   }
@@ -101,6 +107,9 @@ class Model {
   /// point to point every sub-step (ARCHITECTURE "Parallelism").
   bool decomposed() const { return windowed_; }
   /// Wall-clock time per stage since construction (or the last reset_stage_times()).
+  /// Decomposed dynamics, for tests: close and reopen the window at every balance check
+  /// (every 50 sub-steps), whether or not it pays.
+  void set_rebalance_at_every_check(bool on) { rebalance_always_ = on; }
   const StageTimes& stage_times() const { return times_; }
   void reset_stage_times() { times_ = {}; }
   const std::vector<Stage>& last_stages() const { return stages_; }
@@ -156,9 +165,9 @@ class Model {
   // Parallel dynamics windows (model.cpp "Decomposed dynamics").
   void open_window();
   void close_window();
-  void halo(std::initializer_list<std::vector<double>*> arrays);
-  /// halo() that also replaces *vmax by its maximum over the ranks.
-  void halo_max(std::initializer_list<std::vector<double>*> arrays, double* vmax);
+  /// Refresh the ghost copies of the listed arrays of the window's store from their owners
+  /// (collective); with vmax, also replace *vmax by its maximum over the ranks.
+  void halo_max(const std::vector<std::vector<double>*>& arrays, double* vmax);
   KickArrays window_kick_arrays();
   void gather_ocean_stress();
   void gather_velocities();
@@ -179,10 +188,26 @@ class Model {
     std::vector<std::vector<std::uint32_t>> send, recv;  // halo plan: local indices per rank
     std::vector<std::vector<double>> send_buf, recv_buf;
     bool complete = false;  // every rank exchanges ghosts with every other
+    // Measured balance (this rank's clocks; decisions use values gathered from every rank).
+    double work_owned = 0;      // modelled work of the owned block
+    double busy_open = 0;       // busy_seconds() when the window opened
+    double busy_check = 0;      // busy_seconds() at the last balance check
+    double open_seconds = 0;    // what opening this window took
+    std::int64_t substeps = 0;  // sub-steps run in this window
     LocalView view() const { return {&element_full, &pair_full, &owned}; }
   };
   Window win_;
   bool windowed_ = false;
+  bool measured_balance_ = true;  // parallel.balance
+  bool rebalance_always_ = false;
+  // Per element (aligned with elements_): the correction of its modelled work learnt from the
+  // ranks' measured busy time per unit of work (1 = the cost model as it stands).
+  std::vector<double> balance_;
+  /// Seconds of this rank's dynamics outside halo messages and waits (forces + integrate).
+  double busy_seconds() const { return times_.forces + times_.integrate - times_.halo; }
+  /// In a window every kBalanceCheck sub-steps: close and reopen it when the measured
+  /// imbalance would cost more, over the rest of the coupling step, than twice the reopening.
+  bool rebalance_pays(int substeps_left);
   std::vector<std::size_t> rebuild_perm_;  // of the last rebuild, for the owner-change count
   // Configuration resolved once (STYLE rule 2: kernels chosen at initialization).
   Grid grid_;

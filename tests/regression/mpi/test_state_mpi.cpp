@@ -59,12 +59,13 @@ std::map<std::int64_t, int> intact_bonds_by_id(const Model& m) {
 }
 
 void side_by_side(const std::string& scene, const std::vector<std::string>& sets, int steps,
-                  std::int64_t min_owner_changes) {
+                  std::int64_t min_owner_changes, std::int64_t min_rebalances = 0) {
   const Schema schema = build_schema();
   Config cfg = Config::from_file(schema, scene);
   for (const auto& s : sets) cfg.set_override(s);
   const Comm world = Comm::world();
   Model par(cfg, world), ser(cfg, Comm());
+  par.set_rebalance_at_every_check(min_rebalances > 0);
   const double dt = cfg.get_double("run.coupling_interval");
   std::size_t bonds_checked = 0;
   for (int step = 0; step < steps; ++step) {
@@ -80,12 +81,14 @@ void side_by_side(const std::string& scene, const std::vector<std::string>& sets
   }
   if (world.root()) {
     std::printf(
-        "%s: %d steps, %lld owner changes, %zu element bond counts compared, %zu elements\n",
-        scene.c_str(), steps, static_cast<long long>(par.stats().owner_changes), bonds_checked,
-        par.elements().size());
+        "%s: %d steps, %lld owner changes, %lld rebalances, %zu element bond counts compared, "
+        "%zu elements\n",
+        scene.c_str(), steps, static_cast<long long>(par.stats().owner_changes),
+        static_cast<long long>(par.stats().rebalances), bonds_checked, par.elements().size());
   }
   if (world.parallel()) {
     EXPECT_GE(par.stats().owner_changes, min_owner_changes);
+    EXPECT_GE(par.stats().rebalances, min_rebalances);
   }
 }
 
@@ -108,6 +111,16 @@ TEST(StateMpi, MigrationEveryTwoMinutes) {
       FLOES_SOURCE_DIR "/configs/default.yaml",
       {"packing.radius=20 km", "run.coupling_interval=2 min", "dynamics.skin_fraction=0.005"}, 90,
       40);
+}
+
+TEST(StateMpi, RebalanceMidStep) {
+  // The window closed and reopened every 50 sub-steps inside the coupling steps (measured
+  // balance, forced here whatever it pays): blocks move without a neighbor rebuild, with
+  // bonds breaking and ridging; the state is compared after every coupling step.
+  side_by_side(FLOES_SOURCE_DIR "/configs/default.yaml",
+               {"packing.radius=20 km", "run.coupling_interval=30 min", "dynamics.max_substep=5 s",
+                "dynamics.skin_fraction=0.02"},
+               6, 40, 30);
 }
 
 TEST(StateMpi, ReplicatedDynamics) {
