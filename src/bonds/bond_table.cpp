@@ -5,6 +5,7 @@
 #include <numeric>
 #include <string>
 
+#include "contact/window_pack.hpp"
 #include "core/error.hpp"
 
 namespace floes {
@@ -237,25 +238,21 @@ BondTable BondTable::subset(const std::vector<std::uint32_t>& keep,
                             const std::vector<std::int64_t>& local_of) const {
   BondTable t;
   const std::size_t n = keep.size();
-  t.id_i.resize(n);
-  t.id_j.resize(n);
-  t.i.resize(n);
-  t.j.resize(n);
-  t.intact.resize(n);
+  namespace wp = window_pack;
+  wp::gather(id_i, keep, t.id_i);
+  wp::gather(id_j, keep, t.id_j);
+  wp::gather(intact, keep, t.intact);
   const std::vector<double>* src[] = {&width, &thickness, &rest_length, &p1ix, &p1iy, &p2ix, &p2iy,
                                       &p1jx,  &p1jy,      &p2jx,        &p2jy, &chi1, &chi2};
   std::vector<double>* dst[] = {&t.width, &t.thickness, &t.rest_length, &t.p1ix, &t.p1iy,
                                 &t.p2ix,  &t.p2iy,      &t.p1jx,        &t.p1jy, &t.p2jx,
                                 &t.p2jy,  &t.chi1,      &t.chi2};
-  for (std::size_t a = 0; a < std::size(src); ++a) dst[a]->resize(n);
+  for (std::size_t a = 0; a < std::size(src); ++a) wp::gather(*src[a], keep, *dst[a]);
+  t.i.resize(n);
+  t.j.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const std::uint32_t b = keep[k];
-    t.id_i[k] = id_i[b];
-    t.id_j[k] = id_j[b];
-    t.i[k] = static_cast<std::uint32_t>(local_of[i[b]]);
-    t.j[k] = static_cast<std::uint32_t>(local_of[j[b]]);
-    t.intact[k] = intact[b];
-    for (std::size_t a = 0; a < std::size(src); ++a) (*dst[a])[k] = (*src[a])[b];
+    t.i[k] = static_cast<std::uint32_t>(local_of[i[keep[k]]]);
+    t.j[k] = static_cast<std::uint32_t>(local_of[j[keep[k]]]);
   }
   t.lookup_stale_ = true;  // built on the first find(): a window's copy rarely needs it
   return t;

@@ -568,6 +568,7 @@ bool HopkinsContact::bond_scalar(const ElementStore& e, const Domain& domain, st
       ev.id_j = bonds_.id_j[b];
       ev.full = r.broken;
       bonds_.record(ev);
+      if (window_) event_bond_.push_back(static_cast<std::uint32_t>(b));
       block_full_[b / kBondBlock] = 0;  // the span moved: the block leaves the fast path
       if (r.broken) {
         bonds_.intact[b] = 0;
@@ -805,8 +806,7 @@ std::unique_ptr<ContactModel> HopkinsContact::localize(const ElementStore& full_
   for (auto [dst, src] :
        {std::pair{&c->kn_, &kn_}, std::pair{&c->ks_, &ks_}, std::pair{&c->sig_t_, &sig_t_},
         std::pair{&c->sig_c_, &sig_c_}, std::pair{&c->cn_, &cn_}, std::pair{&c->cs_, &cs_}}) {
-    dst->resize(nb);
-    for (std::size_t b = 0; b < nb; ++b) (*dst)[b] = (*src)[keep[b]];
+    window_pack::gather(*src, keep, *dst);
   }
   c->bond_version_ = c->bonds_.version();
   c->run_break_.assign(nb, 0);
@@ -815,16 +815,14 @@ std::unique_ptr<ContactModel> HopkinsContact::localize(const ElementStore& full_
   c->inherited_ok_ = check_ratios(c->inherited_);
   // pair state of the local pairs, and the unbonded contacts in the full model's order
   const std::size_t np = pf.size();
-  c->keys_.resize(np);
-  c->hist_.resize(np);
   c->pair_bond_.assign(np, -1);
   c->bond_pair_.assign(nb, -1);
   std::vector<std::int64_t> pair_local(full_pairs.size(), -1);
+  window_pack::gather(keys_, pf, c->keys_);
+  window_pack::gather(hist_, pf, c->hist_);
   for (std::size_t k = 0; k < np; ++k) {
     const std::uint32_t f = pf[k];
     pair_local[f] = static_cast<std::int64_t>(k);
-    c->keys_[k] = keys_[f];
-    c->hist_[k] = hist_[f];
     const std::int32_t fb = pair_bond_[f];
     if (fb >= 0) {
       c->pair_bond_[k] = bond_local[fb];
@@ -862,9 +860,13 @@ void HopkinsContact::pack_window(const ElementStore&, const PairList& local_pair
   // failure events of the canonical bonds, in the order recorded, and those bonds' spans
   std::vector<BondBreakEvent> ev;
   std::vector<WindowSpan> spans;
-  for (const BondBreakEvent& x : bonds_.events()) {
-    const std::int64_t b = bonds_.find(x.id_i, x.id_j);
-    if (b < 0 || !view.canonical(bonds_.i[b], bonds_.j[b])) continue;
+  const std::vector<BondBreakEvent>& all = bonds_.events();
+  if (event_bond_.size() != all.size())
+    throw std::logic_error("HopkinsContact::pack_window: events recorded outside the window");
+  for (std::size_t q = 0; q < all.size(); ++q) {
+    const BondBreakEvent& x = all[q];
+    const std::uint32_t b = event_bond_[q];
+    if (!view.canonical(bonds_.i[b], bonds_.j[b])) continue;
     ev.push_back(x);
     spans.push_back({x.id_i, x.id_j, bonds_.chi1[b], bonds_.chi2[b], bonds_.intact[b]});
   }

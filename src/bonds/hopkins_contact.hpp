@@ -234,7 +234,9 @@ class HopkinsContact final : public ContactModel {
     std::uint32_t substep, full_pair;
     double dA;
   };
-  std::vector<RidgeLog> ridge_log_;  // canonical pairs' ridged area, in sub-step order
+  std::vector<RidgeLog> ridge_log_;
+  std::vector<std::uint32_t> event_bond_;  // the local bond of each recorded failure event  //
+                                           // canonical pairs' ridged area, in sub-step order
 };
 
 }  // namespace floes

@@ -232,15 +232,9 @@ std::unique_ptr<ContactModel> HookeContact::localize(const ElementStore&, const 
   c->isa_ = isa_;
   c->tracking_ = true;
   const std::vector<std::uint32_t>& pf = *view.pair_full;
-  const std::size_t np = pf.size();
-  c->xi_x_.resize(np);
-  c->xi_y_.resize(np);
-  c->m_eff_.resize(np);
-  for (std::size_t k = 0; k < np; ++k) {
-    c->xi_x_[k] = xi_x_[pf[k]];
-    c->xi_y_[k] = xi_y_[pf[k]];
-    c->m_eff_[k] = m_eff_[pf[k]];
-  }
+  window_pack::gather(xi_x_, pf, c->xi_x_);
+  window_pack::gather(xi_y_, pf, c->xi_y_);
+  window_pack::gather(m_eff_, pf, c->m_eff_);
   // The local copy is never rebuilt (a window ends at every neighbor rebuild), so it needs no
   // id keys of its pairs.
   (void)local_elements;

@@ -3,12 +3,31 @@
 // parallel dynamics window (ContactModel::pack_window / unpack_window). Plain copies of
 // trivially copyable values; a Reader throws std::logic_error when a buffer is short.
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 #include <type_traits>
 #include <vector>
 
 namespace floes::window_pack {
+
+/// dst[k] = src[idx[k]] for every k, copied run by run: a window's element, pair and bond
+/// subsets are long runs of consecutive indices (the owned block), so this is mostly memcpy.
+template <class T>
+void gather(const std::vector<T>& src, const std::vector<std::uint32_t>& idx, std::vector<T>& dst) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  const std::size_t n = idx.size();
+  dst.resize(n);
+  const T* s = src.data();
+  T* d = dst.data();
+  const std::uint32_t* p = idx.data();
+  for (std::size_t k = 0; k < n;) {
+    std::size_t e = k + 1;
+    while (e < n && p[e] == p[e - 1] + 1) ++e;
+    std::memcpy(d + k, s + p[k], (e - k) * sizeof(T));
+    k = e;
+  }
+}
 
 template <class T>
 void put(std::vector<char>& out, const T& v) {

@@ -89,6 +89,9 @@ int run_scene(const Config& cfg, const RunOptions& opt) {
   output.begin(model);
 
   const bool tty = root && opt.progress && isatty(STDERR_FILENO);
+  // The ranks finish their set-up at different times: start the clock when all have, so the
+  // wall time is the run's (the set-up time printed is rank 0's).
+  model.comm().barrier();
   const auto t0 = Clock::now();
   auto last_print = t0;
   for (long step = first_step; step < nsteps; ++step) {

@@ -10,6 +10,7 @@
 #include "bonds/hopkins_contact.hpp"
 #include "contact/hertz.hpp"
 #include "contact/hooke.hpp"
+#include "contact/window_pack.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
 #include "model/coupling_fields.hpp"
@@ -777,22 +778,13 @@ void Model::open_window() {
   e.clear();
   e.set_mass_params(elements_.mass_params());
   for (int f = 0; f < kFieldCount; ++f) {
-    const std::vector<double>& src = elements_.field(static_cast<Field>(f));
-    std::vector<double>& dst = e.field(static_cast<Field>(f));
-    dst.resize(nl);
-    for (std::size_t k = 0; k < nl; ++k) dst[k] = src[w.element_full[k]];
+    window_pack::gather(elements_.field(static_cast<Field>(f)), w.element_full,
+                        e.field(static_cast<Field>(f)));
   }
-  e.kind.resize(nl);
-  e.id.resize(nl);
-  for (std::size_t k = 0; k < nl; ++k) {
-    e.kind[k] = elements_.kind[w.element_full[k]];
-    e.id[k] = elements_.id[w.element_full[k]];
-  }
+  window_pack::gather(elements_.kind, w.element_full, e.kind);
+  window_pack::gather(elements_.id, w.element_full, e.id);
   e.set_next_id(elements_.next_id());
-  auto copy = [&w, nl](const auto& src, auto& dst) {
-    dst.resize(nl);
-    for (std::size_t k = 0; k < nl; ++k) dst[k] = src[w.element_full[k]];
-  };
+  auto copy = [&w](const auto& src, auto& dst) { window_pack::gather(src, w.element_full, dst); };
   copy(uw_, w.uw);
   copy(vw_, w.vw);
   copy(fext_x_, w.fext_x);

@@ -150,7 +150,14 @@ void Comm::allgather_blocks(const std::vector<double*>& arrays,
   if (offsets.size() != static_cast<std::size_t>(size_) + 1) {
     throw Error("parallel: allgather_blocks needs size() + 1 offsets");
   }
-  // Packed as [rank 0: array 0 block, array 1 block, ...][rank 1: ...]: one Allgatherv.
+  // Large blocks: each array in place (no packing buffer to allocate, fill and read back).
+  constexpr std::size_t kInPlace = 1u << 16;  // elements per block
+  if ((offsets[rank_ + 1] - offsets[rank_]) >= kInPlace) {
+    for (double* v : arrays) allgather_blocks(v, offsets);
+    return;
+  }
+  // Small blocks: packed as [rank 0: array 0 block, array 1 block, ...][rank 1: ...], one
+  // Allgatherv (message latency rules).
   const std::size_t na = arrays.size();
   std::vector<int> counts(size_), displs(size_);
   for (int r = 0; r < size_; ++r) {
