@@ -230,7 +230,7 @@ void BondTable::sort_by_elements() {
   for (auto* v : {&width, &thickness, &rest_length, &p1ix, &p1iy, &p2ix, &p2iy, &p1jx, &p1jy, &p2jx,
                   &p2jy, &chi1, &chi2})
     apply(*v);
-  rebuild_lookup();
+  lookup_stale_ = true;  // the id lookup is rebuilt on the next find()
   ++version_;
 }
 
@@ -283,7 +283,7 @@ void BondTable::compact() {
   for (auto* v : {&width, &thickness, &rest_length, &p1ix, &p1iy, &p2ix, &p2iy, &p1jx, &p1jy, &p2jx,
                   &p2jy, &chi1, &chi2})
     v->resize(w);
-  rebuild_lookup();
+  lookup_stale_ = true;  // the id lookup is rebuilt on the next find()
   ++version_;
 }
 

@@ -184,14 +184,25 @@ void HopkinsContact::on_rebuild(const ElementStore& e, const PairList& pairs) {
   pair_bond_.assign(np, -1);
   bond_pair_.assign(bonds_.size(), -1);
   free_pairs_.clear();
+  // The bonds are in element order (by the lower, then the higher element index): the bonds
+  // whose lower element is a are [first[a], first[a + 1]), a few per element.
+  const std::size_t nb = bonds_.size();
+  std::vector<std::uint32_t> first(e.size() + 1, 0);
+  for (std::size_t b = 0; b < nb; ++b) ++first[std::min(bonds_.i[b], bonds_.j[b]) + 1];
+  for (std::size_t a = 0; a < e.size(); ++a) first[a + 1] += first[a];
+  auto bond_of = [&](std::uint32_t p, std::uint32_t q) -> std::int32_t {
+    const std::uint32_t lo = std::min(p, q), hi = std::max(p, q);
+    for (std::uint32_t b = first[lo]; b < first[lo + 1]; ++b)
+      if (std::max(bonds_.i[b], bonds_.j[b]) == hi) return static_cast<std::int32_t>(b);
+    return -1;
+  };
   for (std::size_t k = 0; k < np; ++k) {
     keys_[k] = IdPair(e.id[pairs.i[k]], e.id[pairs.j[k]]);
     if (!old.empty()) {
       auto it = old.find(keys_[k]);
       if (it != old.end()) hist_[k] = it->second;
     }
-    if (bonds_.size())
-      pair_bond_[k] = static_cast<std::int32_t>(bonds_.find(keys_[k].lo, keys_[k].hi));
+    if (nb) pair_bond_[k] = bond_of(pairs.i[k], pairs.j[k]);
     if (pair_bond_[k] >= 0 && bonds_.intact[pair_bond_[k]])
       bond_pair_[pair_bond_[k]] = static_cast<std::int32_t>(k);
     else
@@ -774,6 +785,7 @@ bool is_plus_zero(double v) {
 struct WindowSpan {
   std::int64_t id_i, id_j;
   double chi1, chi2;
+  std::uint32_t full_bond;  // the bond's index in the full table
   std::uint8_t intact;
 };
 }  // namespace
@@ -787,11 +799,9 @@ std::unique_ptr<ContactModel> HopkinsContact::localize(const ElementStore& full_
     throw std::logic_error("HopkinsContact::localize: on_rebuild was not called for this list");
   auto c = std::make_unique<HopkinsContact>(p_);
   c->isa_ = isa_;
-  const std::vector<std::uint32_t>& ef = *view.element_full;
   const std::vector<std::uint32_t>& pf = *view.pair_full;
   const std::vector<std::uint8_t>& owned = *view.owned;
-  std::vector<std::int64_t> local_of(full_e.size(), -1);
-  for (std::size_t k = 0; k < ef.size(); ++k) local_of[ef[k]] = static_cast<std::int64_t>(k);
+  const std::vector<std::int64_t>& local_of = *view.local_of;
   // bonds with both elements local and at least one owned, in the full table's order
   std::vector<std::uint32_t> keep;
   std::vector<std::int32_t> bond_local(bonds_.size(), -1);
@@ -802,6 +812,7 @@ std::unique_ptr<ContactModel> HopkinsContact::localize(const ElementStore& full_
     keep.push_back(static_cast<std::uint32_t>(b));
   }
   c->bonds_ = bonds_.subset(keep, local_of);
+  c->bond_full_ = keep;
   const std::size_t nb = keep.size();
   for (auto [dst, src] :
        {std::pair{&c->kn_, &kn_}, std::pair{&c->ks_, &ks_}, std::pair{&c->sig_t_, &sig_t_},
@@ -868,7 +879,8 @@ void HopkinsContact::pack_window(const ElementStore&, const PairList& local_pair
     const std::uint32_t b = event_bond_[q];
     if (!view.canonical(bonds_.i[b], bonds_.j[b])) continue;
     ev.push_back(x);
-    spans.push_back({x.id_i, x.id_j, bonds_.chi1[b], bonds_.chi2[b], bonds_.intact[b]});
+    spans.push_back(
+        {x.id_i, x.id_j, bonds_.chi1[b], bonds_.chi2[b], bond_full_[b], bonds_.intact[b]});
   }
   wp::put_vector(out, ev);
   wp::put_vector(out, spans);
@@ -898,8 +910,10 @@ void HopkinsContact::unpack_window(const ElementStore&, const PairList& full_pai
     const auto ev = in.get_vector<BondBreakEvent>();
     const auto spans = in.get_vector<WindowSpan>();
     for (std::size_t n = 0; n < ev.size(); ++n) {
-      const std::int64_t b = bonds_.find(ev[n].id_i, ev[n].id_j);
-      if (b < 0) throw std::logic_error("HopkinsContact::unpack_window: unknown bond");
+      const std::int64_t b = spans[n].full_bond;
+      if (b >= static_cast<std::int64_t>(bonds_.size()) || bonds_.id_i[b] != spans[n].id_i ||
+          bonds_.id_j[b] != spans[n].id_j)
+        throw std::logic_error("HopkinsContact::unpack_window: not the bond of the event");
       events.push_back({ev[n], b, r, n});
       bonds_.chi1[b] = spans[n].chi1;
       bonds_.chi2[b] = spans[n].chi2;

@@ -235,7 +235,8 @@ class HopkinsContact final : public ContactModel {
     double dA;
   };
   std::vector<RidgeLog> ridge_log_;
-  std::vector<std::uint32_t> event_bond_;  // the local bond of each recorded failure event  //
+  std::vector<std::uint32_t> event_bond_;  // the local bond of each recorded failure event
+  std::vector<std::uint32_t> bond_full_;   // local bond -> its index in the full table  //
                                            // canonical pairs' ridged area, in sub-step order
 };
 

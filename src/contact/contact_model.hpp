@@ -25,6 +25,7 @@ struct LocalView {
   const std::vector<std::uint32_t>* element_full = nullptr;  // local element -> full index
   const std::vector<std::uint32_t>* pair_full = nullptr;     // local pair -> full pair index
   const std::vector<std::uint8_t>* owned = nullptr;          // 1: the local element is owned
+  const std::vector<std::int64_t>* local_of = nullptr;       // full element -> local, or -1
   /// The pair or bond (lower local order index a) is this rank's to report: exactly one rank
   /// is canonical for each pair and bond of the full problem.
   bool canonical(std::uint32_t a, std::uint32_t b) const { return (*owned)[a < b ? a : b] != 0; }

@@ -750,7 +750,8 @@ void Model::open_window() {
   if (bonds)
     for (std::size_t b = 0; b < bonds->size(); ++b) link(bonds->i[b], bonds->j[b]);
   w.element_full.clear();
-  std::vector<std::int64_t> local_of(n, -1);
+  std::vector<std::int64_t>& local_of = w.local_of;
+  local_of.assign(n, -1);
   for (std::size_t k = 0; k < n; ++k) {
     if (!local[k]) continue;
     local_of[k] = static_cast<std::int64_t>(w.element_full.size());

@@ -180,6 +180,7 @@ class Model {
     ElementStore e;                    // owned and ghost elements, full order
     PairList pairs;                    // full pairs with an owned element
     std::vector<std::uint32_t> element_full, pair_full;
+    std::vector<std::int64_t> local_of;  // full element index -> local, -1: not local
     std::vector<std::uint8_t> owned;
     std::size_t own_lo = 0, own_hi = 0;  // owned elements in the local order
     std::unique_ptr<ContactModel> contact;
@@ -194,7 +195,7 @@ class Model {
     double busy_check = 0;      // busy_seconds() at the last balance check
     double open_seconds = 0;    // what opening this window took
     std::int64_t substeps = 0;  // sub-steps run in this window
-    LocalView view() const { return {&element_full, &pair_full, &owned}; }
+    LocalView view() const { return {&element_full, &pair_full, &owned, &local_of}; }
   };
   Window win_;
   bool windowed_ = false;
