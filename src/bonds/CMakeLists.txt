@@ -9,7 +9,7 @@ floes_add_module(bonds
     calibrate.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/../contact/calibration.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/../contact/hertz.cpp
-  DEPS floes_elements floes_core)
+  DEPS floes_elements floes_parallel floes_core)
 # sqrt without the errno branch (floes reads neither errno nor FP traps), as floes_contact
 target_compile_options(floes_bonds PRIVATE -fno-math-errno -fno-trapping-math)
 # The bond mechanics and the element sincos are compiled for the x86-64 baseline, AVX2 and

@@ -676,7 +676,6 @@ void HopkinsContact::after_substep(ElementStore& e, const PairList& pairs, const
   time_ += dt;
   if (!p_.ridging || hist_.size() != pairs.size()) return;
   const bool shifts = pairs.has_shifts();
-  const std::uint32_t substep = window_substep_++;
   bool any = false;
   for (const std::uint32_t k : free_pairs_) {
     const std::uint32_t i = pairs.i[k], j = pairs.j[k];
@@ -704,10 +703,8 @@ void HopkinsContact::after_substep(ElementStore& e, const PairList& pairs, const
     const double wi = fi ? 0.0 : fj ? 1.0 : ridge_share_i(hi, hj);
     dA_[i] += wi * dA;
     dA_[j] += (1.0 - wi) * dA;
-    if (!window_)
-      ridged_area_ += dA;
-    else if (owned_[std::min(i, j)])  // the canonical pair (LocalView::canonical)
-      ridge_log_.push_back({substep, pair_full_[k], dA});  // replayed in the serial order
+    if (!window_ || owned_[std::min(i, j)])  // in a window: the canonical pair's rank
+      ridged_.add(dA);
   }
   if (!any) return;
   if (window_) {
@@ -884,7 +881,7 @@ void HopkinsContact::pack_window(const ElementStore&, const PairList& local_pair
   }
   wp::put_vector(out, ev);
   wp::put_vector(out, spans);
-  wp::put_vector(out, ridge_log_);
+  wp::put(out, ridged_);
 }
 
 void HopkinsContact::unpack_window(const ElementStore&, const PairList& full_pairs,
@@ -899,7 +896,6 @@ void HopkinsContact::unpack_window(const ElementStore&, const PairList& full_pai
     std::size_t rank, seq;
   };
   std::vector<Ev> events;
-  std::vector<RidgeLog> log;
   for (std::size_t r = 0; r < packed.size(); ++r) {
     wp::Reader in(packed[r]);
     const double t = in.get<double>();
@@ -919,8 +915,7 @@ void HopkinsContact::unpack_window(const ElementStore&, const PairList& full_pai
       bonds_.chi2[b] = spans[n].chi2;
       bonds_.intact[b] = spans[n].intact;
     }
-    const auto rl = in.get_vector<RidgeLog>();
-    log.insert(log.end(), rl.begin(), rl.end());
+    ridged_.merge(in.get<ExactSum>());  // exact: any order, any split
   }
   // The serial run records the failures sub-step by sub-step in bond order, and a bond that
   // breaks joins the unbonded contacts at the end of the list.
@@ -936,17 +931,6 @@ void HopkinsContact::unpack_window(const ElementStore&, const PairList& full_pai
       free_pairs_.push_back(static_cast<std::uint32_t>(bond_pair_[x.bond]));
   }
   flags_valid_ = false;  // spans moved
-  // Ridged area: sub-step by sub-step in the order of the unbonded-contact list.
-  if (!log.empty()) {
-    std::vector<std::uint32_t> pos(full_pairs.size(), 0);
-    for (std::size_t q = 0; q < free_pairs_.size(); ++q)
-      pos[free_pairs_[q]] = static_cast<std::uint32_t>(q);
-    std::sort(log.begin(), log.end(), [&pos](const RidgeLog& a, const RidgeLog& b) {
-      if (a.substep != b.substep) return a.substep < b.substep;
-      return pos[a.full_pair] < pos[b.full_pair];
-    });
-    for (const RidgeLog& x : log) ridged_area_ += x.dA;
-  }
 }
 
 double HopkinsContact::max_stiffness(const ElementStore& e) const {

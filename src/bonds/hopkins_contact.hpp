@@ -14,6 +14,7 @@
 #include "contact/hopkins_bond.hpp"
 #include "contact/hopkins_ridge.hpp"
 #include "neighbors/isa.hpp"
+#include "parallel/exact_sum.hpp"
 
 namespace floes {
 
@@ -74,8 +75,8 @@ class HopkinsContact final : public ContactModel {
                      double dt) override;
   /// Parallel windows: the local copy holds the bonds with an owned element, their constants
   /// and the pair state exactly as this model has them. Packed per window: the canonical
-  /// pairs' history, the canonical bonds' failure events and final spans, and a log of the
-  /// canonical pairs' ridged area per sub-step, replayed on the full model in the serial order.
+  /// pairs' history, the canonical bonds' failure events and final spans, and the exact sum of
+  /// the canonical pairs' ridged area (merged exactly: the serial bits on any rank count).
   std::unique_ptr<ContactModel> localize(const ElementStore& full_elements,
                                          const PairList& full_pairs,
                                          const ElementStore& local_elements,
@@ -128,8 +129,9 @@ class HopkinsContact final : public ContactModel {
 
   /// Elastic energy stored in the intact bonds (J), and in unbonded contacts' normal springs.
   double elastic_energy(const ElementStore& elements, const Domain& domain) const;
-  /// Ice area removed by ridging since construction (m2).
-  double ridged_area() const { return ridged_area_; }
+  /// Ice area removed by ridging since construction (m2): an exact sum of the pairs' losses,
+  /// rounded once, so it does not depend on the order in which pairs are visited.
+  double ridged_area() const { return ridged_.value(); }
   /// Per-pair plastic overlap of the current pair list (m), aligned with the PairList.
   const std::vector<HopkinsContactHistory>& pair_history() const { return hist_; }
 
@@ -142,11 +144,12 @@ class HopkinsContact final : public ContactModel {
     std::vector<HopkinsContactHistory> hist;
     std::vector<std::int32_t> pair_bond, bond_pair;
     std::vector<std::uint32_t> free_pairs;
-    double time = 0, ridged_area = 0;
+    double time = 0;
+    ExactSum ridged_area;  // exact: the same for any split of the pairs over ranks
   };
   State state() const {
-    return {bonds_, kn_,   ks_,        sig_t_,     sig_c_,      cn_,   cs_,         bond_version_,
-            keys_,  hist_, pair_bond_, bond_pair_, free_pairs_, time_, ridged_area_};
+    return {bonds_, kn_,   ks_,        sig_t_,     sig_c_,      cn_,   cs_,    bond_version_,
+            keys_,  hist_, pair_bond_, bond_pair_, free_pairs_, time_, ridged_};
   }
   void restore(State s) {
     bonds_ = std::move(s.bonds);
@@ -163,7 +166,7 @@ class HopkinsContact final : public ContactModel {
     bond_pair_ = std::move(s.bond_pair);
     free_pairs_ = std::move(s.free_pairs);
     time_ = s.time;
-    ridged_area_ = s.ridged_area;
+    ridged_ = s.ridged_area;
     flags_valid_ = false;  // the spans may differ from the cached block flags
   }
 
@@ -218,7 +221,7 @@ class HopkinsContact final : public ContactModel {
   bool ratios_ok_ = false;  // k_s / k_n, sigma_c / sigma_t, c_s / c_n the same for every bond
   double ratios_[3] = {0, 0, 0};
   double time_ = 0;
-  double ridged_area_ = 0;
+  ExactSum ridged_;  // area lost to ridging, m2 (exact sum over pairs and sub-steps)
 
   // ---- a local copy in a parallel window (localize); all empty/false in the full model
   bool window_ = false;
@@ -228,16 +231,9 @@ class HopkinsContact final : public ContactModel {
   double inherited_[3] = {0, 0, 0};
   std::vector<std::uint32_t> pair_full_;  // local pair -> full pair index
   std::vector<std::uint8_t> owned_;       // local element owned by this rank
-  std::uint32_t window_substep_ = 0;
-  bool ridged_here_ = false;  // owned footprints changed since the last after_halo()
-  struct RidgeLog {
-    std::uint32_t substep, full_pair;
-    double dA;
-  };
-  std::vector<RidgeLog> ridge_log_;
+  bool ridged_here_ = false;              // owned footprints changed since the last after_halo()
   std::vector<std::uint32_t> event_bond_;  // the local bond of each recorded failure event
-  std::vector<std::uint32_t> bond_full_;   // local bond -> its index in the full table  //
-                                           // canonical pairs' ridged area, in sub-step order
+  std::vector<std::uint32_t> bond_full_;   // local bond -> its index in the full table
 };
 
 }  // namespace floes

@@ -22,7 +22,8 @@ namespace floes {
 namespace {
 
 /// Bump when the names or meaning of the saved entries change.
-constexpr std::int64_t kRestartFormat = 2;  // 2: the glued element sets of walls
+// 2: the glued element sets of walls; 3: the ridged area as an exact sum
+constexpr std::int64_t kRestartFormat = 3;
 
 std::string g17(double v) {
   char b[40];
@@ -388,7 +389,8 @@ void Model::save_state(StateBundle& s) const {
       s.integers["contact.bond_pair"] = to_int64(c.bond_pair);
       s.integers["contact.free_pairs"] = to_int64(c.free_pairs);
       s.reals["contact.time"] = {c.time};
-      s.reals["contact.ridged_area"] = {c.ridged_area};
+      s.reals["contact.ridged_area"] = {c.ridged_area.value()};  // for readers
+      s.integers["contact.ridged_area_exact"] = c.ridged_area.to_integers();
     } else {
       throw Error("restart: contact model '" + std::string(contact_->name()) +
                   "' cannot save its state yet");
@@ -558,7 +560,8 @@ void Model::restore_state(const StateBundle& s) {
       if (v >= np) throw Error("restart entry 'contact.free_pairs' is out of range");
     }
     hps.time = r.real("contact.time");
-    hps.ridged_area = r.real("contact.ridged_area");
+    hps.ridged_area =
+        ExactSum::from_integers(r.integers("contact.ridged_area_exact", ExactSum::kIntegers));
   }
   if (hooke) {
     const std::size_t np = ns.pairs.size();

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
+#include "core/error.hpp"
 #include "parallel/comm.hpp"
 
 namespace floes {
@@ -62,6 +64,27 @@ void ExactSum::normalize() {
     limb_[k] = v & kMask;
   }
   count_ = 0;
+}
+
+std::vector<std::int64_t> ExactSum::to_integers() const {
+  ExactSum a = *this;
+  a.normalize();
+  std::vector<std::int64_t> v(a.limb_.begin(), a.limb_.end());
+  v.insert(v.end(), {a.count_, a.nan_, a.pinf_, a.ninf_});
+  return v;
+}
+
+ExactSum ExactSum::from_integers(const std::vector<std::int64_t>& v) {
+  if (v.size() != kIntegers)
+    throw Error("exact sum: " + std::to_string(v.size()) + " integers, expected " +
+                std::to_string(kIntegers));
+  ExactSum a;
+  for (int k = 0; k < kLimbs; ++k) a.limb_[k] = v[k];
+  a.count_ = v[kLimbs];
+  a.nan_ = v[kLimbs + 1];
+  a.pinf_ = v[kLimbs + 2];
+  a.ninf_ = v[kLimbs + 3];
+  return a;
 }
 
 void ExactSum::merge(const ExactSum& o) {

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace floes {
 
@@ -28,6 +29,11 @@ class ExactSum {
   void allreduce(const Comm& comm);
   /// The accumulated value as a double (deterministic function of the exact sum).
   double value() const;
+  /// The whole accumulator as integers (for restart files: a restarted sum continues exactly)
+  /// and back; from_integers throws floes::Error for a vector of the wrong length.
+  std::vector<std::int64_t> to_integers() const;
+  static ExactSum from_integers(const std::vector<std::int64_t>& v);
+  static constexpr std::size_t kIntegers = kLimbs + 4;
 
  private:
   void normalize();

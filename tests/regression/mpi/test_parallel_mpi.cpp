@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "core/error.hpp"
 #include "parallel/comm.hpp"
 #include "parallel/decomposition.hpp"
 #include "parallel/exact_sum.hpp"
@@ -146,6 +147,21 @@ TEST(ExactSum, OrderIndependentAndAccurate) {
   long double ref = 0;
   for (double x : v) ref += x;
   EXPECT_NEAR(a.value(), static_cast<double>(ref), 1e-12 * std::fabs(static_cast<double>(ref)));
+}
+
+TEST(ExactSum, IntegersRoundTripAndContinue) {
+  // A sum saved to integers (a restart) and continued gives the bits of the uninterrupted one.
+  const std::vector<double> v = awkward_values(5000, 5);
+  ExactSum all, first;
+  all.add(v.data(), v.size());
+  first.add(v.data(), v.size() / 3);
+  const std::vector<std::int64_t> saved = first.to_integers();
+  ASSERT_EQ(saved.size(), ExactSum::kIntegers);
+  ExactSum resumed = ExactSum::from_integers(saved);
+  EXPECT_EQ(bits(resumed.value()), bits(first.value()));
+  resumed.add(v.data() + v.size() / 3, v.size() - v.size() / 3);
+  EXPECT_EQ(bits(resumed.value()), bits(all.value()));
+  EXPECT_THROW(ExactSum::from_integers({1, 2, 3}), Error);
 }
 
 TEST(ExactSum, ReproducibleOverRanks) {
