@@ -819,6 +819,7 @@ void Model::open_window() {
   for (std::size_t k = off[me]; k < off[me + 1]; ++k) w.work_owned += work[k];
   w.busy_open = w.busy_check = busy_seconds();
   w.substeps = 0;
+  w.slowest_last = -1;
   w.open_seconds = std::chrono::duration<double>(StageClock::now() - t_open).count();
   w.open = true;
 }
@@ -827,20 +828,25 @@ bool Model::rebalance_pays(int substeps_left) {
   if (!measured_balance_ && !rebalance_always_) return false;
   Window& w = win_;
   const double busy = busy_seconds();
-  const std::vector<double> mine = {busy - w.busy_check, w.open_seconds};
+  const std::vector<double> mine = {busy - w.busy_check, w.open_seconds + last_close_seconds_};
   w.busy_check = busy;
   const std::vector<double> t = comm_.allgatherv(mine);  // the same values on every rank
   double mx = 0, sum = 0, reopen = 0;
+  int slowest = 0;
   for (std::size_t r = 0; r + 1 < t.size(); r += 2) {
-    mx = std::max(mx, t[r]);
+    if (t[r] > mx) mx = t[r], slowest = static_cast<int>(r / 2);
     sum += t[r];
     reopen = std::max(reopen, t[r + 1]);
   }
   const double mean = sum / comm_.size();
   // What the slowest rank's lead costs the others over the rest of the step, against
-  // closing (about as long as opening) and reopening.
+  // closing and reopening the window (as measured last time). A lead must show at two checks
+  // in a row on the same rank: one check's lead is as often host jitter as load.
   const double loss = (mx - mean) / kBalanceCheck * substeps_left;
-  return rebalance_always_ || (mx > 1.03 * mean && loss > 2.0 * (2.0 * reopen));
+  const bool lead = mx > 1.03 * mean;
+  const bool persistent = lead && w.slowest_last == slowest;
+  w.slowest_last = lead ? slowest : -1;
+  return rebalance_always_ || (persistent && loss > 4.0 * reopen);
 }
 
 void Model::halo_max(const std::vector<std::vector<double>*>& arrays, double* vmax) {
@@ -880,6 +886,7 @@ void Model::halo_max(const std::vector<std::vector<double>*>& arrays, double* vm
 void Model::close_window() {
   Window& w = win_;
   if (!w.open) return;
+  const auto t_close = StageClock::now();
   // 0. What the contact model deferred from the last sub-step reaches the ghosts (the
   // canonical state of a pair with a ghost may depend on it).
   const std::vector<std::vector<double>*> deferred = w.contact->deferred_halo_fields(w.e);
@@ -914,6 +921,7 @@ void Model::close_window() {
   }
   contact_->unpack_window(elements_, neighbors_->pairs(), packed);
   w.contact.reset();
+  last_close_seconds_ = std::chrono::duration<double>(StageClock::now() - t_close).count();
   // 3. Measured balance: each rank's busy seconds per unit of modelled work in this window
   // corrects the work of the elements it owned, for the next blocks. The decision uses the
   // gathered values, so every rank takes the same one.

@@ -195,12 +195,14 @@ class Model {
     double busy_check = 0;      // busy_seconds() at the last balance check
     double open_seconds = 0;    // what opening this window took
     std::int64_t substeps = 0;  // sub-steps run in this window
+    int slowest_last = -1;      // the rank that led at the last balance check, -1: none
     LocalView view() const { return {&element_full, &pair_full, &owned, &local_of}; }
   };
   Window win_;
   bool windowed_ = false;
   bool measured_balance_ = true;  // parallel.balance
   bool rebalance_always_ = false;
+  double last_close_seconds_ = 0;  // what closing the last window took (this rank)
   // Per element (aligned with elements_): the correction of its modelled work learnt from the
   // ranks' measured busy time per unit of work (1 = the cost model as it stands).
   std::vector<double> balance_;
