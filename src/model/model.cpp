@@ -23,6 +23,13 @@ namespace floes {
 namespace {
 using StageClock = std::chrono::steady_clock;
 constexpr int kBalanceCheck = 50;  // sub-steps between two balance checks in a window
+// Busy seconds a window must have run on every rank before its times steer the blocks: over
+// shorter spans the host's jitter (5-10 % between two 30 ms spans of the same work) drowns a
+// 3 % imbalance.
+constexpr double kMinBusySeconds = 0.5;
+// What a closing window learns counts fully from this many busy seconds on every rank, and
+// in proportion below (windows between two rebuilds can be a few milliseconds long).
+constexpr double kLearnBusySeconds = 0.05;
 
 /// Add the time since t to acc (s) and restart t: one clock read per stage boundary.
 inline void lap(StageClock::time_point& t, double& acc) {
@@ -817,7 +824,7 @@ void Model::open_window() {
   w.recv_buf.resize(nr);
   w.work_owned = 0;
   for (std::size_t k = off[me]; k < off[me + 1]; ++k) w.work_owned += work[k];
-  w.busy_open = w.busy_check = busy_seconds();
+  w.busy_open = busy_seconds();
   w.substeps = 0;
   w.slowest_last = -1;
   w.open_seconds = std::chrono::duration<double>(StageClock::now() - t_open).count();
@@ -828,21 +835,24 @@ bool Model::rebalance_pays(int substeps_left) {
   if (!measured_balance_ && !rebalance_always_) return false;
   Window& w = win_;
   const double busy = busy_seconds();
-  const std::vector<double> mine = {busy - w.busy_check, w.open_seconds + last_close_seconds_};
-  w.busy_check = busy;
+  // Busy time since the window opened: the longer the window, the less the host's jitter
+  // weighs against a real imbalance.
+  const std::vector<double> mine = {busy - w.busy_open, w.open_seconds + last_close_seconds_};
   const std::vector<double> t = comm_.allgatherv(mine);  // the same values on every rank
-  double mx = 0, sum = 0, reopen = 0;
+  double mx = 0, mn = t.empty() ? 0 : t[0], sum = 0, reopen = 0;
   int slowest = 0;
   for (std::size_t r = 0; r + 1 < t.size(); r += 2) {
     if (t[r] > mx) mx = t[r], slowest = static_cast<int>(r / 2);
+    mn = std::min(mn, t[r]);
     sum += t[r];
     reopen = std::max(reopen, t[r + 1]);
   }
+  if (mn < kMinBusySeconds) return rebalance_always_;
   const double mean = sum / comm_.size();
   // What the slowest rank's lead costs the others over the rest of the step, against
   // closing and reopening the window (as measured last time). A lead must show at two checks
   // in a row on the same rank: one check's lead is as often host jitter as load.
-  const double loss = (mx - mean) / kBalanceCheck * substeps_left;
+  const double loss = (mx - mean) / static_cast<double>(w.substeps) * substeps_left;
   const bool lead = mx > 1.03 * mean;
   const bool persistent = lead && w.slowest_last == slowest;
   w.slowest_last = lead ? slowest : -1;
@@ -926,18 +936,23 @@ void Model::close_window() {
   // corrects the work of the elements it owned, for the next blocks. The decision uses the
   // gathered values, so every rank takes the same one.
   if (measured_balance_ && balance_.size() == elements_.size()) {
-    const std::vector<double> mine_t = {busy_seconds() - w.busy_open, w.work_owned,
-                                        static_cast<double>(w.substeps)};
+    const std::vector<double> mine_t = {busy_seconds() - w.busy_open, w.work_owned, 0.0};
     const std::vector<double> t = comm_.allgatherv(mine_t);
     double busy = 0, work = 0;
     for (std::size_t r = 0; r + 2 < t.size(); r += 3) busy += t[r], work += t[r + 1];
-    constexpr double kMinSubsteps = 20, kTolerance = 0.02;
-    if (t.size() > 2 && t[2] >= kMinSubsteps && busy > 0 && work > 0) {
+    double least = t.empty() ? 0 : t[0];
+    for (std::size_t r = 0; r + 2 < t.size(); r += 3) least = std::min(least, t[r]);
+    // A window's times count in proportion to its length: a short window (a few busy
+    // milliseconds between two rebuilds) moves the correction by a fraction of what it
+    // measured, so the host's jitter averages out over many windows and a real imbalance
+    // builds up (a damped geometric mean).
+    const double weight =
+        rebalance_always_ ? 1.0 : std::min(1.0, std::max(least, 0.0) / kLearnBusySeconds);
+    if (t.size() > 2 && weight > 0 && busy > 0 && work > 0) {
       for (int r = 0; r < comm_.size(); ++r) {
         const double bt = t[3 * r], wk = t[3 * r + 1];
-        if (!(wk > 0)) continue;
-        const double f = std::clamp((bt / wk) / (busy / work), 0.5, 2.0);
-        if (std::abs(f - 1.0) <= kTolerance) continue;
+        if (!(wk > 0) || !(bt > 0)) continue;
+        const double f = std::pow(std::clamp((bt / wk) / (busy / work), 0.5, 2.0), weight);
         for (std::size_t k = w.offsets[r]; k < w.offsets[r + 1]; ++k)
           balance_[k] = std::clamp(balance_[k] * f, 0.125, 8.0);
       }

@@ -108,7 +108,8 @@ class Model {
   bool decomposed() const { return windowed_; }
   /// Wall-clock time per stage since construction (or the last reset_stage_times()).
   /// Decomposed dynamics, for tests: close and reopen the window at every balance check
-  /// (every 50 sub-steps), whether or not it pays.
+  /// (every 50 sub-steps), whether or not it pays, and learn from every window's times however
+  /// short (so blocks move mid-step).
   void set_rebalance_at_every_check(bool on) { rebalance_always_ = on; }
   const StageTimes& stage_times() const { return times_; }
   void reset_stage_times() { times_ = {}; }
@@ -192,7 +193,6 @@ class Model {
     // Measured balance (this rank's clocks; decisions use values gathered from every rank).
     double work_owned = 0;      // modelled work of the owned block
     double busy_open = 0;       // busy_seconds() when the window opened
-    double busy_check = 0;      // busy_seconds() at the last balance check
     double open_seconds = 0;    // what opening this window took
     std::int64_t substeps = 0;  // sub-steps run in this window
     int slowest_last = -1;      // the rank that led at the last balance check, -1: none
