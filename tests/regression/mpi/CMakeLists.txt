@@ -41,6 +41,16 @@ if(FLOES_WITH_MPI AND TARGET MPI::MPI_CXX AND MPIEXEC_EXECUTABLE)
             "${MPIEXEC_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/configs/ridging_plates.yaml"
             0 0 0 0 "1 min" --set "run.duration=2 min"
     LABELS regression mpi TIMEOUT 60)
+  # (d) The shipped arctic_basin scene (slab ocean with frazil, geostrophic tilt, Coriolis
+  # from the grid, bonds failing, ridging, coast elements) for 1 day: the climate scene,
+  # with blocks that follow the measured balance.
+  add_floes_script_test(mpi_r2_arctic
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_r2.sh" "$<TARGET_FILE:floes>"
+            "${MPIEXEC_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/configs/arctic_basin.yaml"
+            300 0 0 100 "12 hour"
+            --set "run.start=2000-01-01" --set "run.duration=1 day"
+            --set "io.history.interval=6 hour" --set restart.at_end=true
+    LABELS regression mpi TIMEOUT 180)
   # The command line under mpirun: errors stop every rank (exit 2, one message), one summary.
   add_floes_script_test(mpi_cli
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_cli.sh" "$<TARGET_FILE:floes>"
