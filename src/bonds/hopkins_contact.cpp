@@ -762,8 +762,7 @@ void HopkinsContact::after_halo(ElementStore& e, const PairList& pairs) {
   // Ghosts: footprints and masses as their owners left them (the same function of the same
   // values, so recomputing an unchanged ghost's mass gives its bits again).
   bool ghost_ridged = false;
-  for (std::size_t n = 0; n < e.size(); ++n) {
-    if (owned_[n]) continue;
+  for (const std::uint32_t n : ghosts_) {
     e.derive_mass(n);
     ghost_ridged = ghost_ridged || dr_[n] != 0;
   }
@@ -842,8 +841,9 @@ std::unique_ptr<ContactModel> HopkinsContact::localize(const ElementStore& full_
     if (pair_local[f] >= 0) c->free_pairs_.push_back(static_cast<std::uint32_t>(pair_local[f]));
   c->time_ = time_;
   c->window_ = true;
-  c->pair_full_ = pf;
   c->owned_ = owned;
+  for (std::size_t n = 0; n < owned.size(); ++n)
+    if (!owned[n]) c->ghosts_.push_back(static_cast<std::uint32_t>(n));
   (void)local_e;
   (void)local_pairs;
   return c;
@@ -860,7 +860,7 @@ void HopkinsContact::pack_window(const ElementStore&, const PairList& local_pair
     const HopkinsContactHistory& v = hist_[k];
     if (is_plus_zero(v.xi_x) && is_plus_zero(v.xi_y) && is_plus_zero(v.delta_p)) continue;
     if (!view.canonical(local_pairs.i[k], local_pairs.j[k])) continue;
-    idx.push_back(pair_full_[k]);
+    idx.push_back((*view.pair_full)[k]);
     h.push_back(v);
   }
   wp::put_vector(out, idx);

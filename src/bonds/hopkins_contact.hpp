@@ -229,8 +229,8 @@ class HopkinsContact final : public ContactModel {
   bool inherit_ratios_ = false;          // the kernel choice of the full table, not this subset
   bool inherited_ok_ = false;
   double inherited_[3] = {0, 0, 0};
-  std::vector<std::uint32_t> pair_full_;  // local pair -> full pair index
   std::vector<std::uint8_t> owned_;       // local element owned by this rank
+  std::vector<std::uint32_t> ghosts_;     // the local elements it does not own
   bool ridged_here_ = false;              // owned footprints changed since the last after_halo()
   std::vector<std::uint32_t> event_bond_;  // the local bond of each recorded failure event
   std::vector<std::uint32_t> bond_full_;   // local bond -> its index in the full table

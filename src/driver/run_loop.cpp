@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <optional>
 
 #include "core/calendar.hpp"
 #include "core/config.hpp"
@@ -117,7 +116,7 @@ int run_scene(const Config& cfg, const RunOptions& opt) {
   const double wall = std::chrono::duration<double>(t1 - t0).count();
   // The ranks' spread of the dynamics stages (collective: every rank takes part): a wide
   // spread of forces is load imbalance, halo time is messages plus waits for slower ranks.
-  std::optional<std::string> spread;
+  std::string spread;
   if (model.comm().parallel()) {
     const StageTimes& tm = model.stage_times();
     char buf[320];
@@ -174,7 +173,7 @@ int run_scene(const Config& cfg, const RunOptions& opt) {
                   tt, pc(tm.import), pc(tm.forcing), pc(tm.thermo), pc(tm.neighbors),
                   pc(tm.forces), pc(tm.integrate), pc(tm.remap), pc(tm.export_));
     }
-    if (spread) std::printf("%s", spread->c_str());
+    if (!spread.empty()) std::printf("%s", spread.c_str());
     for (const auto& f : output.files()) std::printf("floes: wrote %s\n", f.c_str());
     for (const auto& f : restart.files()) std::printf("floes: wrote %s\n", f.c_str());
   }

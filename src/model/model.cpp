@@ -576,10 +576,7 @@ void Model::run_dynamics(double dt_couple) {
       moved = drift_range(win_.e, win_.own_lo, win_.own_hi, dt);
       // Ghost positions and velocities, what the contact model deferred from the last
       // sub-step (ridged footprints), and the largest step of all ranks: one message.
-      std::vector<std::vector<double>*> f = {&win_.e.x,  &win_.e.y,  &win_.e.theta,
-                                             &win_.e.vx, &win_.e.vy, &win_.e.omega};
-      for (std::vector<double>* a : win_.contact->deferred_halo_fields(win_.e)) f.push_back(a);
-      halo_max(f, &moved);
+      halo_max(win_.halo_fields, &moved);
       win_.contact->after_halo(win_.e, win_.pairs);
     } else {
       kick_blocks(kick_arrays(), 0.5 * dt);
@@ -820,6 +817,9 @@ void Model::open_window() {
   if (fp.shifted_begin >= fp.size()) pl.shifted_begin = pl.size();
   w.contact = contact_->localize(elements_, fp, w.e, w.pairs, w.view());
   if (!w.contact) throw std::logic_error("Model: the contact model has no decomposed form");
+  w.deferred = w.contact->deferred_halo_fields(w.e);
+  w.halo_fields = {&e.x, &e.y, &e.theta, &e.vx, &e.vy, &e.omega};
+  w.halo_fields.insert(w.halo_fields.end(), w.deferred.begin(), w.deferred.end());
   w.send_buf.resize(nr);
   w.recv_buf.resize(nr);
   w.work_owned = 0;
@@ -899,9 +899,8 @@ void Model::close_window() {
   const auto t_close = StageClock::now();
   // 0. What the contact model deferred from the last sub-step reaches the ghosts (the
   // canonical state of a pair with a ghost may depend on it).
-  const std::vector<std::vector<double>*> deferred = w.contact->deferred_halo_fields(w.e);
-  if (!deferred.empty()) {
-    halo_max(deferred, nullptr);
+  if (!w.deferred.empty()) {
+    halo_max(w.deferred, nullptr);
     w.contact->after_halo(w.e, w.pairs);
   }
   // 1. The owned blocks of what the dynamics changes, then every block on every rank.
@@ -936,21 +935,23 @@ void Model::close_window() {
   // corrects the work of the elements it owned, for the next blocks. The decision uses the
   // gathered values, so every rank takes the same one.
   if (measured_balance_ && balance_.size() == elements_.size()) {
-    const std::vector<double> mine_t = {busy_seconds() - w.busy_open, w.work_owned, 0.0};
-    const std::vector<double> t = comm_.allgatherv(mine_t);
-    double busy = 0, work = 0;
-    for (std::size_t r = 0; r + 2 < t.size(); r += 3) busy += t[r], work += t[r + 1];
-    double least = t.empty() ? 0 : t[0];
-    for (std::size_t r = 0; r + 2 < t.size(); r += 3) least = std::min(least, t[r]);
+    const std::vector<double> t =
+        comm_.allgatherv(std::vector<double>{busy_seconds() - w.busy_open, w.work_owned});
+    double busy = 0, work = 0, least = t.empty() ? 0 : t[0];
+    for (std::size_t r = 0; r + 1 < t.size(); r += 2) {
+      busy += t[r];
+      work += t[r + 1];
+      least = std::min(least, t[r]);
+    }
     // A window's times count in proportion to its length: a short window (a few busy
     // milliseconds between two rebuilds) moves the correction by a fraction of what it
     // measured, so the host's jitter averages out over many windows and a real imbalance
     // builds up (a damped geometric mean).
     const double weight =
         rebalance_always_ ? 1.0 : std::min(1.0, std::max(least, 0.0) / kLearnBusySeconds);
-    if (t.size() > 2 && weight > 0 && busy > 0 && work > 0) {
+    if (t.size() > 1 && weight > 0 && busy > 0 && work > 0) {
       for (int r = 0; r < comm_.size(); ++r) {
-        const double bt = t[3 * r], wk = t[3 * r + 1];
+        const double bt = t[2 * r], wk = t[2 * r + 1];
         if (!(wk > 0) || !(bt > 0)) continue;
         const double f = std::pow(std::clamp((bt / wk) / (busy / work), 0.5, 2.0), weight);
         for (std::size_t k = w.offsets[r]; k < w.offsets[r + 1]; ++k)

@@ -106,11 +106,11 @@ class Model {
   /// rank advances only the elements it owns, with ghost copies of their neighbours refreshed
   /// point to point every sub-step (ARCHITECTURE "Parallelism").
   bool decomposed() const { return windowed_; }
-  /// Wall-clock time per stage since construction (or the last reset_stage_times()).
   /// Decomposed dynamics, for tests: close and reopen the window at every balance check
   /// (every 50 sub-steps), whether or not it pays, and learn from every window's times however
   /// short (so blocks move mid-step).
   void set_rebalance_at_every_check(bool on) { rebalance_always_ = on; }
+  /// Wall-clock time per stage since construction (or the last reset_stage_times()).
   const StageTimes& stage_times() const { return times_; }
   void reset_stage_times() { times_ = {}; }
   const std::vector<Stage>& last_stages() const { return stages_; }
@@ -185,6 +185,9 @@ class Model {
     std::vector<std::uint8_t> owned;
     std::size_t own_lo = 0, own_hi = 0;  // owned elements in the local order
     std::unique_ptr<ContactModel> contact;
+    // Arrays of e (and of contact) in each sub-step's halo: positions, angles, velocities
+    // and the contact model's deferred_halo_fields() (also sent once at the close).
+    std::vector<std::vector<double>*> halo_fields, deferred;
     std::vector<double> uw, vw, fext_x, fext_y, coriolis, tau_ocean_x, tau_ocean_y;
     std::vector<std::uint8_t> mobile;
     std::vector<std::vector<std::uint32_t>> send, recv;  // halo plan: local indices per rank
@@ -208,8 +211,9 @@ class Model {
   std::vector<double> balance_;
   /// Seconds of this rank's dynamics outside halo messages and waits (forces + integrate).
   double busy_seconds() const { return times_.forces + times_.integrate - times_.halo; }
-  /// In a window every kBalanceCheck sub-steps: close and reopen it when the measured
-  /// imbalance would cost more, over the rest of the coupling step, than twice the reopening.
+  /// In a window every kBalanceCheck sub-steps (collective): whether to close and reopen it,
+  /// i.e. whether the same rank's measured lead would cost more, over the rest of the
+  /// coupling step, than four times closing and reopening.
   bool rebalance_pays(int substeps_left);
   std::vector<std::size_t> rebuild_perm_;  // of the last rebuild, for the owner-change count
   // Configuration resolved once (STYLE rule 2: kernels chosen at initialization).

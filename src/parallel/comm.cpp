@@ -151,8 +151,10 @@ void Comm::allgather_blocks(const std::vector<double*>& arrays,
     throw Error("parallel: allgather_blocks needs size() + 1 offsets");
   }
   // Large blocks: each array in place (no packing buffer to allocate, fill and read back).
-  constexpr std::size_t kInPlace = 1u << 16;  // elements per block
-  if ((offsets[rank_ + 1] - offsets[rank_]) >= kInPlace) {
+  // Decided on the total, the same on every rank (the blocks' sizes differ between ranks and
+  // every rank must make the same collective calls).
+  constexpr std::size_t kInPlace = 1u << 16;  // elements per block, on average
+  if (offsets[size_] >= kInPlace * static_cast<std::size_t>(size_)) {
     for (double* v : arrays) allgather_blocks(v, offsets);
     return;
   }

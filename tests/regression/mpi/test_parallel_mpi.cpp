@@ -103,6 +103,26 @@ TEST(Comm, AllgatherBlocksFillsEveryBlock) {
   }
 }
 
+TEST(Comm, AllgatherBlocksLargeUnevenBlocks) {
+  // Blocks large enough for the in-place path, of very different sizes (rank 0 holds one
+  // element, the last rank the most): every rank must take the same path.
+  const Comm c = Comm::world();
+  const std::size_t n = 70000 * static_cast<std::size_t>(c.size());
+  std::vector<std::size_t> off(c.size() + 1, 0);
+  for (int r = 1; r < c.size(); ++r) off[r] = 1 + (n / c.size()) * (r - 1) / 2;
+  off[c.size()] = n;
+  std::vector<double> a(n, -1.0), b(n, -1.0);
+  for (std::size_t k = off[c.rank()]; k < off[c.rank() + 1]; ++k) {
+    a[k] = 0.25 * static_cast<double>(k);
+    b[k] = 3.0 - static_cast<double>(k);
+  }
+  c.allgather_blocks({a.data(), b.data()}, off);
+  for (std::size_t k = 0; k < n; ++k) {
+    ASSERT_EQ(a[k], 0.25 * static_cast<double>(k)) << k;
+    ASSERT_EQ(b[k], 3.0 - static_cast<double>(k)) << k;
+  }
+}
+
 TEST(ExactSum, ExactCases) {
   auto sum = [](std::initializer_list<double> v) {
     ExactSum s;
