@@ -7,6 +7,7 @@
 #include "core/constants.hpp"
 #include "core/error.hpp"
 #include "model/coupling_fields.hpp"
+#include "parallel/exact_sum.hpp"
 
 namespace floes {
 
@@ -143,12 +144,18 @@ void spill_capped_ice(const Grid& g, const std::vector<double>& ice_area,
   }
 }
 
-double ice_snow_mass(const ElementStore& e, const thermo::ZeroLayerParams& p) {
-  double m = 0;
+// Ice and snow mass of the mobile elements plus the frazil held in the cells (kg), summed
+// exactly (ExactSum) and rounded once. A plain running sum of 10^6 near-equal element masses
+// is off by up to ~N eps of the total (3e-11 of it in the default scene at 0.44 km), more
+// than the step's growth can be checked against; the exact total is within one rounding.
+double ice_snow_mass(const ElementStore& e, const std::vector<double>& frazil,
+                     const thermo::ZeroLayerParams& p) {
+  ExactSum m;
   for (std::size_t i = 0; i < e.size(); ++i) {
-    if (!e.is_fixed(i)) m += p.rho_ice * e.ice_volume[i] + p.rho_snow * e.snow_volume[i];
+    if (!e.is_fixed(i)) m.add(p.rho_ice * e.ice_volume[i] + p.rho_snow * e.snow_volume[i]);
   }
-  return m;
+  for (double v : frazil) m.add(p.rho_ice * v);
+  return m.value();
 }
 }  // namespace
 
@@ -263,9 +270,7 @@ bool ThermoStage::step(const ThermoInputs& in, const RemapWeights& w, const Grid
   budget_ = StepBudget{};
   heat_ = HeatTerms{};
   removal_heat_c_.assign(nc, 0.0);
-  double frazil_mass_before = 0;
-  for (double v : frazil_) frazil_mass_before += zp.rho_ice * v;
-  budget_.mass_before = ice_snow_mass(e, zp) + frazil_mass_before;
+  budget_.mass_before = ice_snow_mass(e, frazil_, zp);
 
   // 1. Column physics of every mobile element.
   element_forcing(in, w, e);
@@ -392,9 +397,7 @@ bool ThermoStage::step(const ThermoInputs& in, const RemapWeights& w, const Grid
     if (collection_h_ > 0 && accrete_frazil(e, open, placed)) changed = true;
   }
 
-  double frazil_mass_after = 0;
-  for (double v : frazil_) frazil_mass_after += zp.rho_ice * v;
-  budget_.mass_after = ice_snow_mass(e, zp) + frazil_mass_after;
+  budget_.mass_after = ice_snow_mass(e, frazil_, zp);
   if (changed) e.update_radius_from_area();
   e.update_mass();
   thermo::check_mass_closure(budget_.terms, budget_.mass_before, budget_.mass_after, 1e-11,

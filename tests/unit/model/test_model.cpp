@@ -188,3 +188,24 @@ TEST(Model, MassBudgetClosesWithFrazilCreationAndRemoval) {
   EXPECT_EQ(removed, 4u);
   EXPECT_GT(m.thermo().budget().terms.growth_water, 0.0);
 }
+
+TEST(Model, MassBudgetClosesToRoundOffForManyElements) {
+  // The budget totals are exact sums rounded once, so the residual does not grow with the
+  // element count. 2 x 10^5 equal 0.24 km elements (hexagonal packing of the 200 km box)
+  // growing under a cold atmosphere: a running sum of their masses is off by ~N eps of the
+  // total (the default scene at 10^6 elements failed its 1e-11 check at the first step),
+  // the exact totals close to a few eps.
+  Model m(
+      make_config("grid: {nx: 10, ny: 10, dx: 20 km, dy: 20 km}\n"
+                  "packing: {kind: hexagonal, radius: 0.24 km}\n"
+                  "ice: {thickness: 1.5 m, snow_depth: 0.1 m}\n"
+                  "contact: {model: none}\n"
+                  "dynamics: {max_substep: 3600 s}\n"
+                  "thermo: {model: zero_layer, ocean: fixed, atm: {t_air: 240, lw_down: 150, "
+                  "snowfall: 1e-5}}\n"));
+  ASSERT_GT(m.elements().size(), 150000u);
+  m.advance(3600.0);
+  const StepBudget& b = m.thermo().budget();
+  EXPECT_GT(b.terms.growth_bottom, 0.0);
+  EXPECT_LE(b.relative_error(), 1e-15) << m.elements().size() << " " << b.relative_error();
+}
