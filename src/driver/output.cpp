@@ -22,6 +22,7 @@ struct OutputSchedule::Impl {
   std::unique_ptr<HistoryWriter> history;
   std::unique_ptr<ElementSnapshotWriter> snapshots;
   SimipElementInputs stresses;
+  bool history_on_any_rank = false;  // the gridded fields are computed by every rank
 };
 
 void declare_output_config(Schema& s) { declare_io_config(s); }
@@ -30,9 +31,12 @@ OutputSchedule::OutputSchedule(const Config& cfg, const Model& model, const std:
                                const DateTime&, Calendar)
     : impl_(std::make_unique<Impl>()) {
   // One writer: on several ranks the state is the same everywhere (model/model.hpp), and
-  // rank 0 writes every file; the other ranks only drain the bond-failure events.
-  if (!model.comm().root()) return;
+  // rank 0 writes every file. The gridded history fields are remapped by all ranks together
+  // (each adds its own elements, RemapWeights); the other ranks also drain the bond-failure
+  // events.
   HistoryParams hp = history_params_from_config(cfg);
+  impl_->history_on_any_rank = hp.enabled;
+  if (!model.comm().root()) return;
   hp.output_dir = out_dir;
   hp.meta.title = cfg.get_string("run.name");
   if (hp.enabled) impl_->history = std::make_unique<HistoryWriter>(model.grid(), hp);
@@ -97,7 +101,7 @@ void OutputSchedule::after_step(Model& model, double dt) {
                     << ev.id_i << "," << ev.id_j << "\n";
     }
   }
-  if (impl_->history) {
+  if (impl_->history_on_any_rank) {
     SimipElementInputs& st = impl_->stresses;
     st.tau_air_x = model.air_stress_x();
     st.tau_air_y = model.air_stress_y();
@@ -118,8 +122,9 @@ void OutputSchedule::after_step(Model& model, double dt) {
         st.compressive_strength[i] = h->params().c_r * e.thickness(i);
       }
     }
-    impl_->history->add_step(compute_simip_fields(model.grid(), model.elements(),
-                                                  model.remap_weights(), model.time(), dt, &st));
+    GriddedFields g = compute_simip_fields(model.grid(), model.elements(), model.remap_weights(),
+                                           model.time(), dt, &st, &model.grid_ice());  // collective
+    if (impl_->history) impl_->history->add_step(std::move(g));
   }
   if (impl_->snapshots && impl_->snapshots->due(model.time())) {
     const std::vector<int>* counts = nullptr;

@@ -390,7 +390,7 @@ void Model::remap_and_export() {
   rp.periodic_x = domain_.periodic_x;
   rp.periodic_y = domain_.periodic_y;
   auto t_stage = StageClock::now();
-  weights_.build(grid_, elements_, rp);
+  weights_.build(grid_, elements_, rp, &comm_);  // each rank the columns of its block
   grid_ice_ = remap_ice_state(grid_, elements_, weights_);
   lap(t_stage, times_.remap);
   struct ExportLap {  // the rest of this function is the Export stage
@@ -399,18 +399,21 @@ void Model::remap_and_export() {
     ~ExportLap() { lap(t, acc); }
   } export_lap{t_stage, times_.export_};
   const std::size_t nc = grid_.size(), n = elements_.size();
-  std::vector<double> aq(n);
   // Over-ice means Σ_e w_ec A_e q_e / a (a = a_c for state, or the clipped ice area
-  // Si_ifrac × cell area for fluxes and stresses, so that Si_ifrac A_c F_c = Σ w A q).
+  // Si_ifrac × cell area for fluxes and stresses, so that Si_ifrac A_c F_c = Σ w A q),
+  // remapped together in one reduction at the end.
+  struct OverIce {
+    std::vector<double> aq;
+    double sign;
+    std::vector<double>* out;
+    bool clipped;
+  };
+  std::vector<OverIce> over;
   auto over_ice = [&](const std::vector<double>& q, double sign, std::vector<double>& out,
                       bool clipped = false) {
+    std::vector<double> aq(n);
     for (std::size_t i = 0; i < n; ++i) aq[i] = elements_.ice_area[i] * q[i];
-    const std::vector<double> g = weights_.to_grid(aq);
-    for (std::size_t c = 0; c < nc; ++c) {
-      const double a =
-          clipped ? grid_ice_.concentration[c] * grid_.cell_area(c) : grid_ice_.ice_area[c];
-      out[c] = a > 0 ? sign * g[c] / a : 0.0;
-    }
+    over.push_back({std::move(aq), sign, &out, clipped});
   };
   auto& ex = exports_;
   const auto idx = [](const char* name) {
@@ -440,11 +443,17 @@ void Model::remap_and_export() {
     const std::size_t nflux = std::size(kNames);
     if (pending_flux_.size() != nflux) pending_flux_.assign(nflux, std::vector<double>(nc, 0.0));
     std::vector<double> albedo_area(nc, 0.0);
+    const bool have = t.element.size() == ThermoStage::kExportTotals &&
+                      std::all_of(t.element.begin(), t.element.begin() + nflux + 1,
+                                  [n](const std::vector<double>& v) { return v.size() == n; });
+    std::vector<std::vector<double>> totals;  // the nflux + 1 element totals in one reduction
+    if (have) {
+      std::vector<const std::vector<double>*> fields;
+      for (std::size_t k = 0; k <= nflux; ++k) fields.push_back(&t.element[k]);
+      totals = weights_.to_grid(fields);
+    }
     for (std::size_t k = 0; k <= nflux; ++k) {
-      std::vector<double> total =
-          t.element.size() == ThermoStage::kExportTotals && t.element[k].size() == n
-              ? weights_.to_grid(t.element[k])
-              : std::vector<double>(nc, 0.0);
+      std::vector<double> total = have ? std::move(totals[k]) : std::vector<double>(nc, 0.0);
       if (k == nflux) {  // albedo_area: an intensive mean, no carry-over
         albedo_area = total;
         break;
@@ -469,6 +478,16 @@ void Model::remap_and_export() {
     // Fioi_tau*: the stress of the ice on the ocean, the opposite of the ocean's on the ice.
     over_ice(tau_ocean_x_, -1.0, ex[idx("Fioi_taux")], true);
     over_ice(tau_ocean_y_, -1.0, ex[idx("Fioi_tauy")], true);
+  }
+  std::vector<const std::vector<double>*> fields;
+  for (const OverIce& o : over) fields.push_back(&o.aq);
+  const std::vector<std::vector<double>> g = weights_.to_grid(fields);
+  for (std::size_t k = 0; k < over.size(); ++k) {
+    for (std::size_t c = 0; c < nc; ++c) {
+      const double a =
+          over[k].clipped ? grid_ice_.concentration[c] * grid_.cell_area(c) : grid_ice_.ice_area[c];
+      (*over[k].out)[c] = a > 0 ? over[k].sign * g[k][c] / a : 0.0;
+    }
   }
   // Exported vectors are eastward/northward (CICE's convention): rotate from grid x/y.
   for (const auto& [xn, yn] :

@@ -103,6 +103,12 @@ double Comm::max(double v) const {
   return out;
 }
 
+void Comm::max(double* v, std::size_t n) const {
+  if (!impl_ || n == 0) return;
+  check(MPI_Allreduce(MPI_IN_PLACE, v, checked_int(n, "max"), MPI_DOUBLE, MPI_MAX, impl_->comm),
+        "MPI_Allreduce(max)");
+}
+
 double Comm::min(double v) const {
   if (!impl_) return v;
   double out = v;
@@ -299,6 +305,7 @@ void Comm::barrier() const {}
 double Comm::max(double v) const {
   return v;
 }
+void Comm::max(double*, std::size_t) const {}
 double Comm::min(double v) const {
   return v;
 }

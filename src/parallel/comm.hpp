@@ -53,6 +53,8 @@ class Comm {
 
   void barrier() const;
   double max(double v) const;
+  /// Element-wise max in place.
+  void max(double* v, std::size_t n) const;
   double min(double v) const;
   bool any(bool v) const;
   std::int64_t sum(std::int64_t v) const;

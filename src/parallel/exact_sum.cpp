@@ -1,6 +1,7 @@
 #include "parallel/exact_sum.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -15,7 +16,12 @@ constexpr std::int64_t kMask = 0xFFFFFFFFll;
 }  // namespace
 
 void ExactSum::add(double v) {
-  if (!std::isfinite(v)) {
+  // v = ±m 2^e from its bits: m the 53-bit significand (the implicit bit set unless v is
+  // subnormal), e the exponent of its lowest bit (>= -1074).
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  const int biased = static_cast<int>((b >> 52) & 0x7FF);
+  if (biased == 0x7FF) {
     if (std::isnan(v))
       ++nan_;
     else if (v > 0)
@@ -24,26 +30,18 @@ void ExactSum::add(double v) {
       ++ninf_;
     return;
   }
-  if (v == 0.0) return;
-  // v = m 2^e with m a 53-bit integer: frexp gives f in [0.5, 1), v = f 2^ex.
-  int ex = 0;
-  const double f = std::frexp(v, &ex);
-  std::int64_t m = static_cast<std::int64_t>(std::ldexp(f, 53));  // exact, |m| < 2^53
-  int e = ex - 53;
-  if (e < -kBias) {      // subnormal: the low bits of m are zero, shift them out exactly
-    m >>= (-kBias - e);  // arithmetic shift of an exact multiple: exact
-    e = -kBias;
-  }
-  const bool neg = m < 0;
-  std::uint64_t a = static_cast<std::uint64_t>(neg ? -m : m);
-  const int bit = e + kBias;  // position of m's lowest bit
+  const std::uint64_t frac = b & ((std::uint64_t{1} << 52) - 1);
+  if (biased == 0 && frac == 0) return;  // ±0
+  const std::uint64_t a = biased == 0 ? frac : (frac | (std::uint64_t{1} << 52));
+  const bool neg = (b >> 63) != 0;
+  const int bit = (biased == 0 ? 1 : biased) - 1075 + kBias;  // position of m's lowest bit
   int k = bit / 32;
   const int s = bit % 32;
   // a << s spans up to 53 + 31 = 84 bits: three limbs (lo is a << s mod 2^32).
   const std::uint64_t lo = (a << s) & static_cast<std::uint64_t>(kMask);
   const std::uint64_t mid =
       (s == 0 ? (a >> 32) : (a >> (32 - s))) & static_cast<std::uint64_t>(kMask);
-  const std::uint64_t hi = s == 0 ? 0 : (a >> (64 - s));  // a < 2^53: hi < 2^31
+  const std::uint64_t hi = s == 0 ? 0 : (a >> (64 - s));  // a < 2^53: hi < 2^21
   const std::int64_t sg = neg ? -1 : 1;
   limb_[k] += sg * static_cast<std::int64_t>(lo);
   if (k + 1 < kLimbs) limb_[k + 1] += sg * static_cast<std::int64_t>(mid);

@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 
 #include "core/constants.hpp"
 #include "core/error.hpp"
+#include "parallel/decomposition.hpp"
+#include "parallel/exact_sum.hpp"
+#include "parallel/slot_sums.hpp"
 
 namespace floes {
 
@@ -61,12 +65,24 @@ double disc_rect_overlap(double cx, double cy, double r, double x0, double x1, d
   return std::max(area, 0.0);
 }
 
-void RemapWeights::build(const Grid& grid, const ElementStore& st, const RemapParams& params) {
-  const std::size_t ne = st.size(), nc = grid.size();
-  mapped_.assign(ne, 0);
-  unmapped_ids_.clear();
-  w_.resize(static_cast<std::int64_t>(nc), static_cast<std::int64_t>(ne));
-  w_.reserve(static_cast<std::int64_t>(ne * 9));
+namespace {
+const Comm& serial_comm() {
+  static const Comm c;
+  return c;
+}
+}  // namespace
+
+void RemapWeights::build(const Grid& grid, const ElementStore& st, const RemapParams& params,
+                         const Comm* comm) {
+  comm_ = comm ? comm : &serial_comm();
+  n_ = st.size();
+  off_ = block_offsets(n_, comm_->size());
+  lo_ = off_[comm_->rank()];
+  const std::size_t hi = off_[comm_->rank() + 1], nown = hi - lo_, nc = grid.size();
+  mapped_.assign(nown, 0);
+  std::vector<std::int64_t> unmapped;
+  w_.resize(static_cast<std::int64_t>(nc), static_cast<std::int64_t>(nown));
+  w_.reserve(static_cast<std::int64_t>(nown * 9));
   struct Entry {
     std::int64_t c;
     double a;
@@ -90,20 +106,20 @@ void RemapWeights::build(const Grid& grid, const ElementStore& st, const RemapPa
         if (a > 0.0) local.push_back({static_cast<std::int64_t>(grid.index(i, j)), a});
       }
   };
-  order_.resize(ne);
-  column_.resize(ne);
-  for (std::size_t e = 0; e < ne; ++e) order_[e] = e;
-  std::sort(order_.begin(), order_.end(),
-            [&](std::size_t a, std::size_t b) { return st.id[a] < st.id[b]; });
-  for (std::size_t k = 0; k < ne; ++k) column_[order_[k]] = k;
-  for (std::size_t k = 0; k < ne; ++k) {
-    const std::size_t e = order_[k];
+  // The first error among the own elements; reported on every rank after the loop.
+  enum class Failure : char { None = '0', Input = 'E', Instability = 'I' };
+  Failure failure = Failure::None;
+  std::string message;
+  for (std::size_t k = 0; k < nown && failure == Failure::None; ++k) {
+    const std::size_t e = lo_ + k;
     w_.startVec(static_cast<std::int64_t>(k));  // column k (cells come in increasing order)
     if (st.is_fixed(e) && !params.include_fixed) continue;
     const double x = st.x[e], y = st.y[e], r = st.radius[e];
-    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(r) || !(r > 0.0))
-      throw InstabilityError("remap: " + where(st, e) +
-                             " has a non-finite position or a non-positive radius");
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(r) || !(r > 0.0)) {
+      failure = Failure::Instability;
+      message = "remap: " + where(st, e) + " has a non-finite position or a non-positive radius";
+      break;
+    }
     local.clear();
     double total = 0.0;
     // The disc and, in periodic directions, its images one period away when it crosses an edge.
@@ -133,42 +149,194 @@ void RemapWeights::build(const Grid& grid, const ElementStore& st, const RemapPa
     }
     for (const Entry& en : local) total += en.a;
     if (!(total > 1e-12 * constants::kPi * r * r)) {
-      if (params.unmapped == UnmappedPolicy::Error)
-        throw Error("remap: " + where(st, e) +
-                    " covers no ocean cell of the grid (it is outside the grid or entirely "
-                    "over land); check the initial ice placement and the land mask, and keep "
-                    "coast elements with a contact model (coast.enabled, contact.model: with "
-                    "contact.model none nothing stops ice drifting onto land)");
-      unmapped_ids_.push_back(st.id[e]);
+      if (params.unmapped == UnmappedPolicy::Error) {
+        failure = Failure::Input;
+        message = "remap: " + where(st, e) +
+                  " covers no ocean cell of the grid (it is outside the grid or entirely "
+                  "over land); check the initial ice placement and the land mask, and keep "
+                  "coast elements with a contact model (coast.enabled, contact.model: with "
+                  "contact.model none nothing stops ice drifting onto land)";
+        break;
+      }
+      unmapped.push_back(st.id[e]);
       continue;
     }
-    mapped_[e] = 1;
+    mapped_[k] = 1;
     for (const Entry& en : local) w_.insertBack(en.c, static_cast<std::int64_t>(k)) = en.a / total;
   }
-  w_.finalize();
+  if (failure == Failure::None) w_.finalize();
+  // Every rank throws the error of the lowest failing rank.
+  if (comm_->any(failure != Failure::None)) {
+    std::vector<char> mine;
+    if (failure != Failure::None) {
+      mine.push_back(static_cast<char>(failure));
+      mine.insert(mine.end(), message.begin(), message.end());
+    }
+    // The lowest failing rank's message comes first in the concatenation.
+    std::vector<std::size_t> counts;
+    const std::vector<char> all = comm_->allgatherv(mine, &counts);
+    const std::size_t len =
+        *std::find_if(counts.begin(), counts.end(), [](std::size_t c) { return c > 0; });
+    const std::string text(all.begin() + 1, all.begin() + static_cast<std::ptrdiff_t>(len));
+    if (all[0] == static_cast<char>(Failure::Instability)) throw InstabilityError(text);
+    throw Error(text);
+  }
+  unmapped_ids_ = comm_->allgatherv(unmapped);
+  std::sort(unmapped_ids_.begin(), unmapped_ids_.end());
+  plan_sums(nc);
+}
+
+void RemapWeights::plan_sums(std::size_t nc) {
+  const std::int64_t* inner = w_.innerIndexPtr();
+  const std::size_t nnz = static_cast<std::size_t>(w_.nonZeros());
+  std::vector<std::int64_t> slot_of(nc, -1);
+  for (std::size_t p = 0; p < nnz; ++p) slot_of[static_cast<std::size_t>(inner[p])] = 0;
+  cells_.clear();
+  for (std::size_t c = 0; c < nc; ++c)
+    if (slot_of[c] == 0) {
+      slot_of[c] = static_cast<std::int64_t>(cells_.size());
+      cells_.push_back(c);
+    }
+  entry_slot_.resize(nnz);
+  for (std::size_t p = 0; p < nnz; ++p)
+    entry_slot_[p] = static_cast<std::uint32_t>(slot_of[static_cast<std::size_t>(inner[p])]);
+  const int nr = comm_->size(), me = comm_->rank();
+  send_.assign(nr, {});
+  recv_.assign(nr, {});
+  owned_.clear();
+  if (nr == 1) {
+    for (std::size_t k = 0; k < cells_.size(); ++k) owned_.push_back(k);
+    gathered_cells_ = cells_;
+    owned_counts_.assign(1, cells_.size());
+    return;
+  }
+  std::vector<std::size_t> counts;
+  const std::vector<std::int64_t> all =
+      comm_->allgatherv(std::vector<std::int64_t>(cells_.begin(), cells_.end()), &counts);
+  std::vector<int> owner(nc, -1);  // the lowest rank reaching the cell
+  for (int r = 0, at = 0; r < nr; at += static_cast<int>(counts[r]), ++r)
+    for (std::size_t k = 0; k < counts[r]; ++k) {
+      const std::size_t c = static_cast<std::size_t>(all[at + k]);
+      if (owner[c] < 0) owner[c] = r;
+    }
+  gathered_cells_.clear();
+  owned_counts_.assign(nr, 0);
+  for (int r = 0, at = 0; r < nr; at += static_cast<int>(counts[r]), ++r)
+    for (std::size_t k = 0; k < counts[r]; ++k) {
+      const std::size_t c = static_cast<std::size_t>(all[at + k]);
+      if (owner[c] == r) {
+        gathered_cells_.push_back(c);
+        ++owned_counts_[r];
+      } else if (owner[c] == me) {
+        recv_[r].push_back(static_cast<std::size_t>(slot_of[c]));  // r adds to a cell of mine
+      }
+    }
+  for (std::size_t k = 0; k < cells_.size(); ++k) {
+    const int o = owner[cells_[k]];
+    if (o == me)
+      owned_.push_back(k);
+    else
+      send_[o].push_back(k);
+  }
+}
+
+std::vector<std::vector<double>> RemapWeights::to_grid(
+    const std::vector<const std::vector<double>*>& fields) const {
+  const std::size_t nf = fields.size(), nc = cell_count(), hi = own_end();
+  std::vector<double> bound(nf, 0.0);
+  std::size_t f = 0;
+  for (const std::vector<double>* q : fields) {
+    if (q->size() != element_count())
+      throw Error("remap: element field has " + std::to_string(q->size()) +
+                  " values, the weights were built for " + std::to_string(element_count()) +
+                  " elements (rebuild the weights after adding or removing elements)");
+    double b[4] = {0.0, 0.0, 0.0, 0.0};  // locals (a store to bound[f] would chain the loop)
+    const double* v = q->data();
+    std::size_t e = lo_;
+    const auto finite_abs = [](double x) {
+      const double a = std::abs(x);
+      return a <= std::numeric_limits<double>::max() ? a : 0.0;  // inf, NaN: 0
+    };
+    for (; e + 4 <= hi; e += 4)
+      for (int j = 0; j < 4; ++j) b[j] = std::max(b[j], finite_abs(v[e + j]));
+    for (; e < hi; ++e) b[0] = std::max(b[0], finite_abs(v[e]));
+    bound[f++] = std::max(std::max(b[0], b[1]), std::max(b[2], b[3]));
+  }
+  comm_->max(bound.data(), nf);  // |w q| <= |q|: w <= 1
+  SlotSums& acc = sums_;
+  acc.reset(cells_.size(), bound);
+  constexpr int kW = SlotSums::kWords;
+  const double* __restrict val = w_.valuePtr();
+  const std::int64_t* __restrict outer = w_.outerIndexPtr();
+  const std::uint32_t* __restrict slot_of = entry_slot_.data();
+  const std::int64_t ncol = w_.outerSize();
+  for (f = 0; f < nf; ++f) {  // field by field: raw pointers, nothing reloaded per weight
+    std::int64_t* __restrict a = acc.group_words(f);
+    const int low = acc.group_low(f);
+    const double* __restrict q = fields[f]->data() + lo_;
+    for (std::int64_t k = 0; k < ncol; ++k) {
+      const double qk = q[k];
+      for (std::int64_t p = outer[k]; p < outer[k + 1]; ++p)
+        SlotSums::add_to(a + kW * slot_of[p], low, val[p] * qk);
+    }
+    acc.counted(static_cast<std::size_t>(w_.nonZeros()));
+  }
+  const int nr = comm_->size();
+  if (nr > 1) {  // the sums of shared cells to their owners, exactly
+    acc.normalize();
+    std::vector<std::vector<double>> sendb(nr), recvb(nr);
+    for (int r = 0; r < nr; ++r) {
+      sendb[r].resize(send_[r].size() * nf * kW);
+      double* out = sendb[r].data();
+      for (std::size_t slot : send_[r])
+        for (f = 0; f < nf; ++f, out += kW) std::memcpy(out, acc.words(f, slot), kW * 8);
+      recvb[r].resize(recv_[r].size() * nf * kW);
+    }
+    comm_->exchange(sendb, recvb);
+    std::int64_t w[kW];
+    for (int r = 0; r < nr; ++r) {
+      const double* in = recvb[r].data();
+      for (std::size_t slot : recv_[r])
+        for (f = 0; f < nf; ++f, in += kW) {
+          std::memcpy(w, in, kW * 8);
+          acc.add_words(f, slot, w);
+        }
+    }
+  }
+  // Every rank's owned cells (field by field), gathered into the whole grid.
+  const std::size_t no = owned_.size();
+  std::vector<double> mine(nf * no);
+  for (f = 0; f < nf; ++f)
+    for (std::size_t k = 0; k < no; ++k) mine[f * no + k] = acc.value(f, owned_[k]);
+  const std::vector<double> allv = nr > 1 ? comm_->allgatherv(mine) : std::move(mine);
+  std::vector<std::vector<double>> out(nf, std::vector<double>(nc, 0.0));
+  for (std::size_t r = 0, at = 0, cat = 0; r < owned_counts_.size(); ++r) {
+    const std::size_t n_r = owned_counts_[r];
+    for (f = 0; f < nf; ++f)
+      for (std::size_t k = 0; k < n_r; ++k)
+        out[f][gathered_cells_[cat + k]] = allv[at + f * n_r + k];
+    at += nf * n_r;
+    cat += n_r;
+  }
+  return out;
 }
 
 std::vector<double> RemapWeights::to_grid(const std::vector<double>& q) const {
-  if (q.size() != element_count())
-    throw Error("remap: element field has " + std::to_string(q.size()) +
-                " values, the weights were built for " + std::to_string(element_count()) +
-                " elements (rebuild the weights after adding or removing elements)");
-  Eigen::VectorXd qe(static_cast<Eigen::Index>(q.size()));
-  for (std::size_t k = 0; k < q.size(); ++k) qe[static_cast<Eigen::Index>(k)] = q[order_[k]];
-  std::vector<double> out(cell_count());
-  Eigen::Map<Eigen::VectorXd> oc(out.data(), static_cast<Eigen::Index>(out.size()));
-  oc = w_ * qe;
-  return out;
+  return std::move(to_grid({&q})[0]);
 }
 
 std::vector<double> RemapWeights::to_elements_per_ice_area(const std::vector<double>& f) const {
   if (f.size() != cell_count())
     throw Error("remap: grid field has " + std::to_string(f.size()) + " values, the grid has " +
                 std::to_string(cell_count()) + " cells");
-  Eigen::Map<const Eigen::VectorXd> fc(f.data(), static_cast<Eigen::Index>(f.size()));
-  const Eigen::VectorXd oe = w_.transpose() * fc;
-  std::vector<double> out(element_count());
-  for (std::size_t k = 0; k < out.size(); ++k) out[order_[k]] = oe[static_cast<Eigen::Index>(k)];
+  std::vector<double> out(element_count(), 0.0);
+  for (std::int64_t k = 0; k < w_.outerSize(); ++k) {
+    double v = 0.0;
+    for (Matrix::InnerIterator it(w_, k); it; ++it)
+      v += it.value() * f[static_cast<std::size_t>(it.row())];
+    out[lo_ + static_cast<std::size_t>(k)] = v;
+  }
+  comm_->allgather_blocks(out.data(), off_);
   return out;
 }
 
@@ -201,19 +369,24 @@ GridIceState remap_ice_state(const Grid& grid, const ElementStore& st, const Rem
     px[e] = st.mass[e] * st.vx[e];
     py[e] = st.mass[e] * st.vy[e];
   }
-  for (std::size_t k = 0; k < ne; ++k) {  // in id order, like the grid sums
-    const std::size_t e = w.column_element(k);
+  ExactSum area, volume;  // over the mapped elements of every rank
+  for (std::size_t e = w.own_begin(); e < w.own_end(); ++e) {
     if (w.is_mapped(e)) {
-      s.element_ice_area += st.ice_area[e];
-      s.element_ice_volume += st.ice_volume[e];
+      area.add(st.ice_area[e]);
+      volume.add(st.ice_volume[e]);
     }
   }
-  s.ice_area = w.to_grid(st.ice_area);
-  s.ice_volume = w.to_grid(st.ice_volume);
-  s.snow_volume = w.to_grid(st.snow_volume);
-  s.mass = w.to_grid(st.mass);
-  s.momentum_x = w.to_grid(px);
-  s.momentum_y = w.to_grid(py);
+  area.allreduce(w.comm());
+  volume.allreduce(w.comm());
+  s.element_ice_area = area.value();
+  s.element_ice_volume = volume.value();
+  auto g = w.to_grid({&st.ice_area, &st.ice_volume, &st.snow_volume, &st.mass, &px, &py});
+  s.ice_area = std::move(g[0]);
+  s.ice_volume = std::move(g[1]);
+  s.snow_volume = std::move(g[2]);
+  s.mass = std::move(g[3]);
+  s.momentum_x = std::move(g[4]);
+  s.momentum_y = std::move(g[5]);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   s.concentration.assign(nc, 0.0);
   s.thickness.assign(nc, nan);

@@ -5,7 +5,8 @@
 // cells only, so that sum_c w_ec = 1 for every mapped element and any extensive element
 // quantity q_e maps to q_c = sum_e w_ec q_e with sum_c q_c = sum_e q_e (to round-off).
 // The overlap areas are exact (closed form, disc_rect_overlap). W is a sparse
-// (cells x elements) matrix rebuilt once per coupling step.
+// (cells x elements) matrix rebuilt once per coupling step; on several ranks each rank holds
+// the columns of its own elements and the grid sums add the ranks' parts reproducibly.
 //
 // grid -> element: smooth state fields (winds, currents, air temperature) are sampled
 // bilinearly between ocean cell centres (GridSampler); fluxes use the transpose weights
@@ -13,10 +14,13 @@
 // elements receive.
 #include <Eigen/SparseCore>
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 #include "elements/element_store.hpp"
 #include "grid/grid.hpp"
+#include "parallel/comm.hpp"
+#include "parallel/slot_sums.hpp"
 
 namespace floes {
 
@@ -48,29 +52,51 @@ class RemapWeights {
   using Matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, std::int64_t>;
 
   /// Build W for the current element positions and radii (once per coupling step).
-  /// Only the cells in each disc's bounding box are visited.
-  void build(const Grid& grid, const ElementStore& store, const RemapParams& params = {});
+  /// Only the cells in each disc's bounding box are visited. With a communicator of several
+  /// ranks, rank r builds the columns of its own elements only: the block [off[r], off[r+1])
+  /// of block_offsets(n, size) in the store's order, which is the neighbor list's Morton
+  /// order, so a block is a compact piece of space. The grid sums then add every rank's part
+  /// (SlotSums: exact in a fixed-point window, so the same bits on any number of ranks and
+  /// for any order of the elements), and the element values each rank computes for its block
+  /// are gathered. Collective, like every method below that sums or gathers: an element that
+  /// covers no ocean cell (UnmappedPolicy::Error) or has a non-finite position is reported by
+  /// the same error on every rank. `comm` must outlive the weights (null: serial).
+  void build(const Grid& grid, const ElementStore& store, const RemapParams& params = {},
+             const Comm* comm = nullptr);
 
-  /// (cells x elements), column-major: column k holds the weights of element
-  /// column_element(k), the columns in increasing global id so that every grid sum adds the
-  /// elements in id order, whatever their order in the store (bit-for-bit restarts and
-  /// reorderings). Rows are ocean cells; skipped (fixed or unmapped) elements have empty
-  /// columns.
+  /// (cells x own elements), column-major: column k holds the weights of element
+  /// column_element(k) = own_begin() + k. Rows are ocean cells; skipped (fixed or unmapped)
+  /// elements have empty columns.
   const Matrix& matrix() const { return w_; }
-  std::size_t column_element(std::size_t k) const { return order_[k]; }
-  std::size_t element_column(std::size_t e) const { return column_[e]; }
-  /// w_ec (0 when the disc does not reach the cell).
+  std::size_t own_begin() const { return lo_; }
+  std::size_t own_end() const { return lo_ + static_cast<std::size_t>(w_.cols()); }
+  std::size_t column_element(std::size_t k) const { return lo_ + k; }
+  /// w_ec for an own element (0 when the disc does not reach the cell, and for the elements
+  /// of other ranks).
   double weight(std::size_t cell, std::size_t element) const {
-    return w_.coeff(static_cast<std::int64_t>(cell), static_cast<std::int64_t>(column_[element]));
+    if (element < own_begin() || element >= own_end()) return 0.0;
+    return w_.coeff(static_cast<std::int64_t>(cell), static_cast<std::int64_t>(element - lo_));
   }
   std::size_t cell_count() const { return static_cast<std::size_t>(w_.rows()); }
-  std::size_t element_count() const { return static_cast<std::size_t>(w_.cols()); }
-  /// True when element e is on the grid (sum_c w_ec = 1).
-  bool is_mapped(std::size_t e) const { return mapped_[e] != 0; }
+  std::size_t element_count() const { return n_; }
+  /// True when own element e is on the grid (sum_c w_ec = 1).
+  bool is_mapped(std::size_t e) const {
+    return e >= own_begin() && e < own_end() && mapped_[e - lo_] != 0;
+  }
+  /// Ids of the elements left off the grid (UnmappedPolicy::Skip), of all ranks, ascending.
   const std::vector<std::int64_t>& unmapped_ids() const { return unmapped_ids_; }
+  const Comm& comm() const { return *comm_; }
 
   /// q_c = sum_e w_ec q_e for an extensive element quantity (m2, m3, kg, kg m s-1, N, ...).
+  /// q holds every element's value; each rank adds its own elements'.
   std::vector<double> to_grid(const std::vector<double>& element_values) const;
+  /// The same for several quantities in one reduction.
+  std::vector<std::vector<double>> to_grid(
+      const std::vector<const std::vector<double>*>& element_values) const;
+  std::vector<std::vector<double>> to_grid(
+      std::initializer_list<const std::vector<double>*> element_values) const {
+    return to_grid(std::vector<const std::vector<double>*>(element_values));
+  }
   /// f_e = sum_c w_ec f_c: a flux per unit ice area on the grid (W m-2, N m-2, kg m-2 s-1)
   /// handed to elements with the transpose weights. Then sum_e A_e f_e = sum_c a_c f_c
   /// exactly, a_c = sum_e w_ec A_e the grid ice area.
@@ -83,10 +109,22 @@ class RemapWeights {
                                            double* left_on_grid) const;
 
  private:
-  Matrix w_;
-  std::vector<std::size_t> order_, column_;  // column -> element, element -> column
+  Matrix w_;  // own columns only
+  std::size_t n_ = 0, lo_ = 0;
+  std::vector<std::size_t> off_;  // every rank's block
   std::vector<std::uint8_t> mapped_;
   std::vector<std::int64_t> unmapped_ids_;
+  const Comm* comm_ = nullptr;
+  // The plan of the grid sums, made by build(): every cell is summed by the lowest rank whose
+  // own elements reach it (its owner); the other ranks reaching it send their sums there.
+  void plan_sums(std::size_t cells);
+  std::vector<std::size_t> cells_;         // the cells the own columns reach, ascending
+  std::vector<std::uint32_t> entry_slot_;  // per stored weight: its cell's index in cells_
+  std::vector<std::size_t> owned_;         // slots of the cells this rank sums
+  std::vector<std::vector<std::size_t>> send_, recv_;  // per rank: slots sent, slots received
+  std::vector<std::size_t> gathered_cells_;            // every rank's owned cells, in rank order
+  std::vector<std::size_t> owned_counts_;              // per rank
+  mutable SlotSums sums_;  // to_grid's accumulators, kept between calls (no page faults)
 };
 
 /// Ice on the grid after element -> grid remap (PHYSICS §7). Extensive per cell; land cells 0.

@@ -10,19 +10,16 @@ namespace floes {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// sum_e w_ec A_e q_e / a_c, NaN where a_c = 0.
-std::vector<double> ice_weighted_mean(const RemapWeights& w, const ElementStore& st,
-                                      const std::vector<double>& q, const std::vector<double>& a,
-                                      const char* name) {
+// A_e q_e for an ice-weighted mean sum_e w_ec A_e q_e / a_c (NaN where a_c = 0).
+std::vector<double> area_times(const ElementStore& st, const std::vector<double>& q,
+                               const char* name) {
   if (q.size() != st.size())
     throw Error(std::string("simip fields: element input '") + name + "' has " +
                 std::to_string(q.size()) + " values for " + std::to_string(st.size()) +
                 " elements");
   std::vector<double> aq(q.size());
   for (std::size_t e = 0; e < q.size(); ++e) aq[e] = st.ice_area[e] * q[e];
-  std::vector<double> g = w.to_grid(aq);
-  for (std::size_t c = 0; c < g.size(); ++c) g[c] = a[c] > 0.0 ? g[c] / a[c] : kNaN;
-  return g;
+  return aq;
 }
 
 // Value of a neighbour for the divergence stencil: finite velocity, 0 on land, or "none".
@@ -77,8 +74,11 @@ std::vector<double> per_cell_area(const Grid& grid, const RemapWeights& w,
 }
 
 GriddedFields compute_simip_fields(const Grid& grid, const ElementStore& st, const RemapWeights& w,
-                                   double time, double dt, const SimipElementInputs* inputs) {
-  const GridIceState s = remap_ice_state(grid, st, w);
+                                   double time, double dt, const SimipElementInputs* inputs,
+                                   const GridIceState* ice) {
+  GridIceState own;
+  if (!ice) own = remap_ice_state(grid, st, w);
+  const GridIceState& s = ice ? *ice : own;
   const std::size_t nc = grid.size();
   GriddedFields out;
   out.time = time;
@@ -109,11 +109,19 @@ GriddedFields compute_simip_fields(const Grid& grid, const ElementStore& st, con
   out.fields["siu"] = std::move(siu);
   out.fields["siv"] = std::move(siv);
   out.fields["sispeed"] = std::move(sispeed);
-  out.fields["sitemptop"] =
-      ice_weighted_mean(w, st, st.surface_temperature, s.ice_area, "surface_temperature");
+  // The ice-weighted means and the mass rates per cell area, remapped in one reduction.
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> element_values;
+  std::vector<char> per_area;  // 1: divided by the cell area, 0: by the ice area
+  const auto mean = [&](const char* name, const std::vector<double>& q) {
+    names.push_back(name);
+    element_values.push_back(area_times(st, q, name));
+    per_area.push_back(0);
+  };
+  mean("sitemptop", st.surface_temperature);
   if (inputs) {
     const auto add = [&](const char* name, const std::vector<double>& q) {
-      if (!q.empty()) out.fields[name] = ice_weighted_mean(w, st, q, s.ice_area, name);
+      if (!q.empty()) mean(name, q);
     };
     add("sistrxdtop", inputs->tau_air_x);
     add("sistrydtop", inputs->tau_air_y);
@@ -124,8 +132,22 @@ GriddedFields compute_simip_fields(const Grid& grid, const ElementStore& st, con
       if (q.size() != st.size())
         throw Error("simip fields: mass rate '" + name + "' has " + std::to_string(q.size()) +
                     " values for " + std::to_string(st.size()) + " elements");
-      out.fields[name] = per_cell_area(grid, w, q);
+      names.push_back(name);
+      element_values.push_back(q);
+      per_area.push_back(1);
     }
+  }
+  std::vector<const std::vector<double>*> fields;
+  for (const auto& v : element_values) fields.push_back(&v);
+  std::vector<std::vector<double>> g = w.to_grid(fields);
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    for (std::size_t c = 0; c < nc; ++c) {
+      if (per_area[k])
+        g[k][c] = grid.is_ocean(c) ? g[k][c] / grid.cell_area(c) : kNaN;
+      else
+        g[k][c] = s.ice_area[c] > 0.0 ? g[k][c] / s.ice_area[c] : kNaN;
+    }
+    out.fields[names[k]] = std::move(g[k]);
   }
   out.scalars["floes_element_area"] = s.element_ice_area;
   out.scalars["floes_clipped_area"] = s.clipped_area;

@@ -41,9 +41,11 @@ struct SimipElementInputs {
 /// and the scalars floes_element_area (m2, ice area of the mapped elements) and
 /// floes_clipped_area (m2, the area removed by the cap at 100 %), so that
 /// sum_c siconc/100 area_c = floes_element_area - floes_clipped_area.
+/// `ice`, when given, is remap_ice_state(grid, store, weights) already computed (the model's).
 GriddedFields compute_simip_fields(const Grid& grid, const ElementStore& store,
                                    const RemapWeights& weights, double time, double dt,
-                                   const SimipElementInputs* inputs = nullptr);
+                                   const SimipElementInputs* inputs = nullptr,
+                                   const GridIceState* ice = nullptr);
 
 /// sum_e w_ec q_e / area_c for an extensive element quantity q (per cell area; NaN on land).
 std::vector<double> per_cell_area(const Grid& grid, const RemapWeights& weights,

@@ -15,6 +15,7 @@
 #include "parallel/comm.hpp"
 #include "parallel/decomposition.hpp"
 #include "parallel/exact_sum.hpp"
+#include "parallel/slot_sums.hpp"
 
 using namespace floes;
 
@@ -24,11 +25,12 @@ std::uint64_t bits(double v) {
   std::memcpy(&b, &v, sizeof b);
   return b;
 }
-// Values of mixed sign over 40 decades: a naive sum depends strongly on the order.
-std::vector<double> awkward_values(std::size_t n, unsigned seed) {
+// Values of mixed sign over 40 decades (by default): a naive sum depends strongly on the order.
+std::vector<double> awkward_values(std::size_t n, unsigned seed, int min_exp10 = -20,
+                                   int max_exp10 = 20) {
   std::mt19937_64 g(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::uniform_int_distribution<int> e(-20, 20);
+  std::uniform_int_distribution<int> e(min_exp10, max_exp10);
   std::vector<double> v(n);
   for (auto& x : v) x = u(g) * std::pow(10.0, e(g));
   return v;
@@ -197,6 +199,67 @@ TEST(ExactSum, ReproducibleOverRanks) {
   const auto off = block_offsets(v.size(), c.size());
   EXPECT_EQ(bits(reproducible_sum(c, v.data() + off[c.rank()], off[c.rank() + 1] - off[c.rank()])),
             bits(all.value()));
+}
+
+// Per-slot values for SlotSums: mixed signs over 12 decades below the bound 1e6.
+std::vector<double> slot_values(std::size_t n, unsigned seed) {
+  return awkward_values(n, seed, -6, 6);
+}
+
+TEST(SlotSums, ExactInTheWindowAndOrderIndependent) {
+  const std::size_t slots = 7, n = 7000;
+  const std::vector<double> v = slot_values(n, 21);
+  SlotSums a(slots, {1e6});
+  std::vector<long double> ref(slots, 0.0L);
+  std::vector<std::vector<double>> per(slots);
+  for (std::size_t k = 0; k < n; ++k) {
+    a.add(0, k % slots, v[k]);
+    per[k % slots].push_back(v[k]);
+  }
+  for (std::size_t c = 0; c < slots; ++c) {
+    ExactSum x;  // every value is in the window: the slot holds the exact sum
+    x.add(per[c].data(), per[c].size());
+    EXPECT_NEAR(a.value(0, c), x.value(), 2e-16 * std::fabs(x.value())) << c;
+  }
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), std::mt19937(5));
+  SlotSums b(slots, {1e6});
+  for (std::size_t k : order) b.add(0, k % slots, v[k]);
+  for (std::size_t c = 0; c < slots; ++c) EXPECT_EQ(bits(b.value(0, c)), bits(a.value(0, c)));
+}
+
+TEST(SlotSums, CancellationTinyValuesAndNonFinite) {
+  SlotSums s(4, {0.75, 0.0});  // bound < 2^0: the window's last bit is 2^-96
+  s.add(0, 0, 0.75);
+  s.add(0, 0, -(0.75 - std::ldexp(1.0, -50)));
+  s.add(0, 0, std::ldexp(1.0, -90));
+  EXPECT_EQ(s.value(0, 0), std::ldexp(1.0, -50) + std::ldexp(1.0, -90));  // exact
+  for (int k = 0; k < 1000; ++k) s.add(0, 1, std::ldexp(1.0, -98));       // below half the last bit
+  EXPECT_EQ(s.value(0, 1), 0.0);
+  for (int k = 0; k < 3; ++k) s.add(0, 2, std::ldexp(1.5, -97));  // rounds to 2^-96 each
+  EXPECT_EQ(s.value(0, 2), 3 * std::ldexp(1.0, -96));
+  s.add(0, 3, std::nan(""));
+  EXPECT_TRUE(std::isnan(s.value(0, 3)));
+  EXPECT_EQ(s.value(1, 0), 0.0);  // bound 0: an empty group
+  EXPECT_THROW(SlotSums(1, {-1.0}), Error);
+}
+
+TEST(SlotSums, ReproducibleOverRanks) {
+  // Every rank adds a round-robin share of each slot's values; after the reduction every rank
+  // holds the bits of the one-rank accumulation of all of them.
+  const Comm c = Comm::world();
+  const std::size_t slots = 50, n = 20000;
+  const std::vector<double> v = slot_values(n, 9);
+  SlotSums all(slots, {1e6, 1e6}), mine(slots, {1e6, 1e6});
+  for (std::size_t k = 0; k < n; ++k) {
+    all.add(k % 2, k % slots, v[k]);
+    if (static_cast<int>((k / slots) % c.size()) == c.rank()) mine.add(k % 2, k % slots, v[k]);
+  }
+  mine.allreduce(c);
+  for (std::size_t g = 0; g < 2; ++g)
+    for (std::size_t s = 0; s < slots; ++s)
+      EXPECT_EQ(bits(mine.value(g, s)), bits(all.value(g, s))) << g << " " << s;
 }
 
 TEST(Decomposition, Blocks) {

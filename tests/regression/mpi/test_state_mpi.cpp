@@ -1,9 +1,10 @@
 // Under mpirun: a Model on all ranks (Comm::world()) and a serial Model (Comm()) advanced side
 // by side from the same scene hold the same whole state after every coupling step — element
 // store, pair list, tangential springs and plastic overlaps by pair, bonds with their state,
-// thermodynamics, clock (Model::save_state, compared value by value, bit for bit) — while
-// elements change owner at the neighbor rebuilds. Also the intact bond count of every
-// element id, and the sum of the tangential springs, printed per step.
+// thermodynamics, clock (Model::save_state, compared value by value, bit for bit) — and the
+// same grid fields (exports and history fields, which the ranks remap together, each adding
+// its own elements), while elements change owner at the neighbor rebuilds. Also the intact bond
+// count of every element id, and the sum of the tangential springs, printed per step.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -12,8 +13,10 @@
 #include "bonds/hopkins_contact.hpp"
 #include "core/config.hpp"
 #include "driver/run_loop.hpp"
+#include "model/coupling_fields.hpp"
 #include "model/model.hpp"
 #include "parallel/comm.hpp"
+#include "remap/simip_fields.hpp"
 
 using namespace floes;
 
@@ -46,6 +49,39 @@ std::string first_difference(const StateBundle& a, const StateBundle& b) {
   return "";
 }
 
+// First differing value of two grid fields ("" when identical bit for bit, NaN included).
+std::string grid_difference(const std::string& name, const std::vector<double>& a,
+                            const std::vector<double>& b) {
+  if (a.size() != b.size()) return name + " length";
+  for (std::size_t c = 0; c < a.size(); ++c)
+    if (std::memcmp(&a[c], &b[c], sizeof(double)) != 0)
+      return name + "[" + std::to_string(c) + "]: " + std::to_string(a[c]) + " vs " +
+             std::to_string(b[c]);
+  return "";
+}
+
+// The grid side: every export field and every history field, remapped by the ranks together
+// (each rank adds its own elements) against the serial remap.
+std::string grid_fields_difference(const Model& par, const Model& ser, double dt) {
+  for (const CouplingFieldInfo& f : export_field_info()) {
+    const std::string d =
+        grid_difference(f.name, par.export_field(f.name), ser.export_field(f.name));
+    if (!d.empty()) return "export " + d;
+  }
+  const GriddedFields ga = compute_simip_fields(par.grid(), par.elements(), par.remap_weights(),
+                                                par.time(), dt, nullptr);
+  const GriddedFields gb = compute_simip_fields(ser.grid(), ser.elements(), ser.remap_weights(),
+                                                ser.time(), dt, nullptr);
+  if (ga.fields.size() != gb.fields.size()) return "history field count";
+  for (const auto& [name, va] : ga.fields) {
+    const std::string d = grid_difference(name, va, gb.fields.at(name));
+    if (!d.empty()) return "history " + d;
+  }
+  for (const auto& [name, v] : ga.scalars)
+    if (std::memcmp(&v, &gb.scalars.at(name), sizeof v) != 0) return "history scalar " + name;
+  return "";
+}
+
 std::map<std::int64_t, int> intact_bonds_by_id(const Model& m) {
   std::map<std::int64_t, int> count;
   if (!m.hopkins()) return count;
@@ -75,6 +111,7 @@ void side_by_side(const std::string& scene, const std::vector<std::string>& sets
     par.save_state(a);
     ser.save_state(b);
     ASSERT_EQ(first_difference(a, b), "") << scene << " after step " << step + 1;
+    ASSERT_EQ(grid_fields_difference(par, ser, dt), "") << scene << " after step " << step + 1;
     const auto ca = intact_bonds_by_id(par), cb = intact_bonds_by_id(ser);
     ASSERT_EQ(ca, cb) << "intact bonds per id, step " << step + 1;
     bonds_checked += ca.size();
