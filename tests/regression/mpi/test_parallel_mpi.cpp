@@ -43,6 +43,11 @@ TEST(Comm, RankSizeAndReductions) {
   ASSERT_GE(c.rank(), 0);
   ASSERT_LT(c.rank(), c.size());
   EXPECT_EQ(c.max(static_cast<double>(c.rank())), c.size() - 1.0);
+  double m[3] = {static_cast<double>(c.rank()), -static_cast<double>(c.rank()), 7.0};
+  c.max(m, 3);  // element-wise
+  EXPECT_EQ(m[0], c.size() - 1.0);
+  EXPECT_EQ(m[1], 0.0);
+  EXPECT_EQ(m[2], 7.0);
   EXPECT_EQ(c.min(static_cast<double>(c.rank()) + 1.5), 1.5);
   EXPECT_EQ(c.any(c.rank() == c.size() - 1), true);
   EXPECT_EQ(c.any(false), false);
