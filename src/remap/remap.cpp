@@ -72,6 +72,10 @@ const Comm& serial_comm() {
 }
 }  // namespace
 
+const Comm& RemapWeights::comm() const {
+  return comm_ ? *comm_ : serial_comm();
+}
+
 void RemapWeights::build(const Grid& grid, const ElementStore& st, const RemapParams& params,
                          const Comm* comm) {
   comm_ = comm ? comm : &serial_comm();
@@ -200,7 +204,7 @@ void RemapWeights::plan_sums(std::size_t nc) {
   entry_slot_.resize(nnz);
   for (std::size_t p = 0; p < nnz; ++p)
     entry_slot_[p] = static_cast<std::uint32_t>(slot_of[static_cast<std::size_t>(inner[p])]);
-  const int nr = comm_->size(), me = comm_->rank();
+  const int nr = comm().size(), me = comm().rank();
   send_.assign(nr, {});
   recv_.assign(nr, {});
   owned_.clear();
@@ -212,7 +216,7 @@ void RemapWeights::plan_sums(std::size_t nc) {
   }
   std::vector<std::size_t> counts;
   const std::vector<std::int64_t> all =
-      comm_->allgatherv(std::vector<std::int64_t>(cells_.begin(), cells_.end()), &counts);
+      comm().allgatherv(std::vector<std::int64_t>(cells_.begin(), cells_.end()), &counts);
   std::vector<int> owner(nc, -1);  // the lowest rank reaching the cell
   for (int r = 0, at = 0; r < nr; at += static_cast<int>(counts[r]), ++r)
     for (std::size_t k = 0; k < counts[r]; ++k) {
@@ -262,7 +266,7 @@ std::vector<std::vector<double>> RemapWeights::to_grid(
     for (; e < hi; ++e) b[0] = std::max(b[0], finite_abs(v[e]));
     bound[f++] = std::max(std::max(b[0], b[1]), std::max(b[2], b[3]));
   }
-  comm_->max(bound.data(), nf);  // |w q| <= |q|: w <= 1
+  comm().max(bound.data(), nf);  // |w q| <= |q|: w <= 1
   SlotSums& acc = sums_;
   acc.reset(cells_.size(), bound);
   constexpr int kW = SlotSums::kWords;
@@ -281,7 +285,7 @@ std::vector<std::vector<double>> RemapWeights::to_grid(
     }
     acc.counted(static_cast<std::size_t>(w_.nonZeros()));
   }
-  const int nr = comm_->size();
+  const int nr = comm().size();
   if (nr > 1) {  // the sums of shared cells to their owners, exactly
     acc.normalize();
     std::vector<std::vector<double>> sendb(nr), recvb(nr);
@@ -292,7 +296,7 @@ std::vector<std::vector<double>> RemapWeights::to_grid(
         for (f = 0; f < nf; ++f, out += kW) std::memcpy(out, acc.words(f, slot), kW * 8);
       recvb[r].resize(recv_[r].size() * nf * kW);
     }
-    comm_->exchange(sendb, recvb);
+    comm().exchange(sendb, recvb);
     std::int64_t w[kW];
     for (int r = 0; r < nr; ++r) {
       const double* in = recvb[r].data();
@@ -308,7 +312,7 @@ std::vector<std::vector<double>> RemapWeights::to_grid(
   std::vector<double> mine(nf * no);
   for (f = 0; f < nf; ++f)
     for (std::size_t k = 0; k < no; ++k) mine[f * no + k] = acc.value(f, owned_[k]);
-  const std::vector<double> allv = nr > 1 ? comm_->allgatherv(mine) : std::move(mine);
+  const std::vector<double> allv = nr > 1 ? comm().allgatherv(mine) : std::move(mine);
   std::vector<std::vector<double>> out(nf, std::vector<double>(nc, 0.0));
   for (std::size_t r = 0, at = 0, cat = 0; r < owned_counts_.size(); ++r) {
     const std::size_t n_r = owned_counts_[r];
@@ -336,7 +340,7 @@ std::vector<double> RemapWeights::to_elements_per_ice_area(const std::vector<dou
       v += it.value() * f[static_cast<std::size_t>(it.row())];
     out[lo_ + static_cast<std::size_t>(k)] = v;
   }
-  comm_->allgather_blocks(out.data(), off_);
+  comm().allgather_blocks(out.data(), off_);
   return out;
 }
 

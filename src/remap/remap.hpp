@@ -85,7 +85,8 @@ class RemapWeights {
   }
   /// Ids of the elements left off the grid (UnmappedPolicy::Skip), of all ranks, ascending.
   const std::vector<std::int64_t>& unmapped_ids() const { return unmapped_ids_; }
-  const Comm& comm() const { return *comm_; }
+  /// The communicator of the last build (the serial one before any build).
+  const Comm& comm() const;
 
   /// q_c = sum_e w_ec q_e for an extensive element quantity (m2, m3, kg, kg m s-1, N, ...).
   /// q holds every element's value; each rank adds its own elements'.
