@@ -1,27 +1,24 @@
 #include "parallel/exact_sum.hpp"
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <string>
 
 #include "core/error.hpp"
 #include "parallel/comm.hpp"
+#include "parallel/limbs.hpp"
 
 namespace floes {
 
 namespace {
 constexpr int kBias = 1074;  // bit 0 of limb 0 is 2^-1074, the smallest subnormal
-constexpr std::int64_t kMask = 0xFFFFFFFFll;
 }  // namespace
 
 void ExactSum::add(double v) {
-  // v = ±m 2^e from its bits: m the 53-bit significand (the implicit bit set unless v is
-  // subnormal), e the exponent of its lowest bit (>= -1074).
-  std::uint64_t b;
-  std::memcpy(&b, &v, sizeof b);
-  const int biased = static_cast<int>((b >> 52) & 0x7FF);
-  if (biased == 0x7FF) {
+  std::uint64_t m;
+  int e;
+  bool neg;
+  if (!limbs::decompose(v, m, e, neg)) {
     if (std::isnan(v))
       ++nan_;
     else if (v > 0)
@@ -30,37 +27,14 @@ void ExactSum::add(double v) {
       ++ninf_;
     return;
   }
-  const std::uint64_t frac = b & ((std::uint64_t{1} << 52) - 1);
-  if (biased == 0 && frac == 0) return;  // ±0
-  const std::uint64_t a = biased == 0 ? frac : (frac | (std::uint64_t{1} << 52));
-  const bool neg = (b >> 63) != 0;
-  const int bit = (biased == 0 ? 1 : biased) - 1075 + kBias;  // position of m's lowest bit
-  int k = bit / 32;
-  const int s = bit % 32;
-  // a << s spans up to 53 + 31 = 84 bits: three limbs (lo is a << s mod 2^32).
-  const std::uint64_t lo = (a << s) & static_cast<std::uint64_t>(kMask);
-  const std::uint64_t mid =
-      (s == 0 ? (a >> 32) : (a >> (32 - s))) & static_cast<std::uint64_t>(kMask);
-  const std::uint64_t hi = s == 0 ? 0 : (a >> (64 - s));  // a < 2^53: hi < 2^21
-  const std::int64_t sg = neg ? -1 : 1;
-  limb_[k] += sg * static_cast<std::int64_t>(lo);
-  if (k + 1 < kLimbs) limb_[k + 1] += sg * static_cast<std::int64_t>(mid);
-  if (k + 2 < kLimbs) limb_[k + 2] += sg * static_cast<std::int64_t>(hi);
+  if (m == 0) return;  // ±0
+  // Bit e + kBias of the accumulator; the largest double reaches limb 65, the last.
+  limbs::add_at(limb_.data(), m, neg, e + kBias);
   if (++count_ >= (1ll << 30)) normalize();
 }
 
 void ExactSum::normalize() {
-  // Carry so that limbs 0 .. kLimbs-2 are in [0, 2^32); the top limb keeps the sign.
-  std::int64_t carry = 0;
-  for (int k = 0; k < kLimbs; ++k) {
-    std::int64_t v = limb_[k] + carry;
-    if (k == kLimbs - 1) {
-      limb_[k] = v;
-      break;
-    }
-    carry = v >> 32;  // floor division by 2^32 (arithmetic shift)
-    limb_[k] = v & kMask;
-  }
+  limbs::carry(limb_.data(), kLimbs);
   count_ = 0;
 }
 

@@ -1,15 +1,12 @@
 #include "parallel/slot_sums.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "core/error.hpp"
 #include "parallel/comm.hpp"
 
 namespace floes {
-
-namespace {
-constexpr std::int64_t kMask = 0xFFFFFFFFll;
-}
 
 void SlotSums::reset(std::size_t slots, const std::vector<double>& bounds) {
   slots_ = slots;
@@ -43,16 +40,7 @@ void SlotSums::above_bound() {
 }
 
 void SlotSums::normalize() {
-  // Carry so that limbs 0 .. kLimbs-2 are in [0, 2^32); the top limb keeps the sign.
-  for (std::size_t q = 0; q < acc_.size(); q += kWords) {
-    std::int64_t carry = 0;
-    for (int k = 0; k < kLimbs - 1; ++k) {
-      const std::int64_t v = acc_[q + k] + carry;
-      carry = v >> 32;
-      acc_[q + k] = v & kMask;
-    }
-    acc_[q + kLimbs - 1] += carry;
-  }
+  for (std::size_t q = 0; q < acc_.size(); q += kWords) limbs::carry(acc_.data() + q, kLimbs);
   count_ = 0;
 }
 
@@ -65,37 +53,16 @@ void SlotSums::allreduce(const Comm& comm) {
 double SlotSums::value(std::size_t group, std::size_t slot) const {
   const std::int64_t* a = acc_.data() + kWords * (group * slots_ + slot);
   if (a[kLimbs] != 0) return std::numeric_limits<double>::quiet_NaN();
-  const double* scale = scale_.data() + kLimbs * group;
-  if (count_ == 0 && a[kLimbs - 1] >= 0) {  // normalised (no add since) and not negative
-    double r = 0.0;
-    for (int k = kLimbs - 1; k >= 0; --k) r += static_cast<double>(a[k]) * scale[k];
-    return r;
-  }
   std::int64_t l[kLimbs];
-  std::int64_t carry = 0;
-  for (int k = 0; k < kLimbs; ++k) {  // normalised copy: limbs 0..2 in [0, 2^32), top signed
-    const std::int64_t v = a[k] + carry;
-    if (k == kLimbs - 1) {
-      l[k] = v;
-      break;
-    }
-    carry = v >> 32;
-    l[k] = v & kMask;
-  }
+  std::copy(a, a + kLimbs, l);
+  limbs::carry(l, kLimbs);
   const bool neg = l[kLimbs - 1] < 0;
   if (neg) {  // magnitude: negate and carry again
-    carry = 0;
-    for (int k = 0; k < kLimbs; ++k) {
-      const std::int64_t v = -l[k] + carry;
-      if (k == kLimbs - 1) {
-        l[k] = v;
-        break;
-      }
-      carry = v >> 32;
-      l[k] = v & kMask;
-    }
+    for (std::int64_t& x : l) x = -x;
+    limbs::carry(l, kLimbs);
   }
   // From the most significant limb down (the top limb may exceed 32 bits: it is added whole).
+  const double* scale = scale_.data() + kLimbs * group;
   double r = 0.0;
   for (int k = kLimbs - 1; k >= 0; --k) r += static_cast<double>(l[k]) * scale[k];
   return neg ? -r : r;

@@ -12,8 +12,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <vector>
+
+#include "parallel/limbs.hpp"
 
 namespace floes {
 
@@ -41,18 +42,23 @@ class SlotSums {
   void counted(std::size_t additions);
   static void add_to(std::int64_t* a, int low, double v) {
     if (v == 0.0) return;
-    // v = ±m 2^e from its bits (frexp and ldexp cost a library call each).
-    std::uint64_t b;
-    std::memcpy(&b, &v, sizeof b);
-    const int biased = static_cast<int>((b >> 52) & 0x7FF);
-    if (biased == 0x7FF) [[unlikely]] {  // inf or NaN
+    std::uint64_t m;
+    int e;
+    bool neg;
+    if (!limbs::decompose(v, m, e, neg)) [[unlikely]] {  // inf or NaN
       ++a[kLimbs];
       return;
     }
-    const std::uint64_t frac = b & ((std::uint64_t{1} << 52) - 1);
-    const std::uint64_t m = biased == 0 ? frac : (frac | (std::uint64_t{1} << 52));
-    const int e = (biased == 0 ? 1 : biased) - 1075;
-    place(a, m, (b >> 63) != 0, e - low);
+    int shift = e - low;           // position of m's lowest bit in the window
+    if (shift < 0) [[unlikely]] {  // below the window: round to its last bit, half away from 0
+      const int d = -shift;
+      if (d > 54) return;  // m 2^-d < 2^53 2^-55: rounds to 0
+      m = (m + (std::uint64_t{1} << (d - 1))) >> d;
+      shift = 0;
+    }
+    if (shift > 43) [[unlikely]]  // |v| <= bound keeps the three limbs in the window
+      above_bound();
+    limbs::add_at(a, m, neg, shift);
   }
   /// Every rank's accumulators summed (exactly); every rank then holds the same sums.
   void allreduce(const Comm& comm);
@@ -71,28 +77,8 @@ class SlotSums {
   /// The sum of slot `slot` of group `group`, rounded to a double (deterministic, within one
   /// ulp of the window's exact value); NaN when a non-finite value was added.
   double value(std::size_t group, std::size_t slot) const;
-  std::size_t slots() const { return slots_; }
-  std::size_t groups() const { return low_.size(); }
 
  private:
-  static void place(std::int64_t* a, std::uint64_t m, bool negative, int shift) {
-    if (shift < 0) [[unlikely]] {  // below the window: round to its last bit, half away from zero
-      const int d = -shift;
-      if (d > 54) return;  // m 2^-d < 2^53 2^-55: rounds to 0
-      m = (m + (std::uint64_t{1} << (d - 1))) >> d;
-      shift = 0;
-    }
-    if (shift > 43) [[unlikely]]
-      above_bound();
-    const int k = shift >> 5, s = shift & 31;
-    // m << s spans up to 53 + 31 bits: three limbs, k + 2 <= 3 since |v| <= bound
-    // (shift <= 43). Branch-free: (m >> 1) >> (63 - s) is m >> (64 - s), and 0 for s = 0.
-    constexpr std::uint64_t kMask = 0xFFFFFFFFull;
-    const std::int64_t sg = negative ? -1 : 1;
-    a[k] += sg * static_cast<std::int64_t>((m << s) & kMask);
-    a[k + 1] += sg * static_cast<std::int64_t>((m >> (32 - s)) & kMask);
-    a[k + 2] += sg * static_cast<std::int64_t>((m >> 1) >> (63 - s));
-  }
   [[noreturn]] static void above_bound();
   std::size_t slots_ = 0;
   std::vector<int> low_;         // per group: the exponent of the window's last bit

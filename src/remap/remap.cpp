@@ -208,12 +208,6 @@ void RemapWeights::plan_sums(std::size_t nc) {
   send_.assign(nr, {});
   recv_.assign(nr, {});
   owned_.clear();
-  if (nr == 1) {
-    for (std::size_t k = 0; k < cells_.size(); ++k) owned_.push_back(k);
-    gathered_cells_ = cells_;
-    owned_counts_.assign(1, cells_.size());
-    return;
-  }
   std::vector<std::size_t> counts;
   const std::vector<std::int64_t> all =
       comm().allgatherv(std::vector<std::int64_t>(cells_.begin(), cells_.end()), &counts);
@@ -270,6 +264,7 @@ std::vector<std::vector<double>> RemapWeights::to_grid(
   SlotSums& acc = sums_;
   acc.reset(cells_.size(), bound);
   constexpr int kW = SlotSums::kWords;
+  constexpr std::size_t kWordBytes = kW * sizeof(std::int64_t);  // one sum, sent as doubles
   const double* __restrict val = w_.valuePtr();
   const std::int64_t* __restrict outer = w_.outerIndexPtr();
   const std::uint32_t* __restrict slot_of = entry_slot_.data();
@@ -293,7 +288,7 @@ std::vector<std::vector<double>> RemapWeights::to_grid(
       sendb[r].resize(send_[r].size() * nf * kW);
       double* out = sendb[r].data();
       for (std::size_t slot : send_[r])
-        for (f = 0; f < nf; ++f, out += kW) std::memcpy(out, acc.words(f, slot), kW * 8);
+        for (f = 0; f < nf; ++f, out += kW) std::memcpy(out, acc.words(f, slot), kWordBytes);
       recvb[r].resize(recv_[r].size() * nf * kW);
     }
     comm().exchange(sendb, recvb);
@@ -302,7 +297,7 @@ std::vector<std::vector<double>> RemapWeights::to_grid(
       const double* in = recvb[r].data();
       for (std::size_t slot : recv_[r])
         for (f = 0; f < nf; ++f, in += kW) {
-          std::memcpy(w, in, kW * 8);
+          std::memcpy(w, in, kWordBytes);
           acc.add_words(f, slot, w);
         }
     }

@@ -65,14 +65,6 @@ std::vector<double> velocity_divergence(const Grid& g, const std::vector<double>
   return div;
 }
 
-std::vector<double> per_cell_area(const Grid& grid, const RemapWeights& w,
-                                  const std::vector<double>& q) {
-  std::vector<double> g = w.to_grid(q);
-  for (std::size_t c = 0; c < g.size(); ++c)
-    g[c] = grid.is_ocean(c) ? g[c] / grid.cell_area(c) : kNaN;
-  return g;
-}
-
 GriddedFields compute_simip_fields(const Grid& grid, const ElementStore& st, const RemapWeights& w,
                                    double time, double dt, const SimipElementInputs* inputs,
                                    const GridIceState* ice) {

@@ -47,10 +47,6 @@ GriddedFields compute_simip_fields(const Grid& grid, const ElementStore& store,
                                    const SimipElementInputs* inputs = nullptr,
                                    const GridIceState* ice = nullptr);
 
-/// sum_e w_ec q_e / area_c for an extensive element quantity q (per cell area; NaN on land).
-std::vector<double> per_cell_area(const Grid& grid, const RemapWeights& weights,
-                                  const std::vector<double>& element_values);
-
 /// Divergence du/dx + dv/dy (s-1) of a cell-centred velocity by centred differences:
 ///   du/dx ~ (u[i+1] - u[i-1]) / (xc[i+1] - xc[i-1])
 /// where a neighbour is ocean with a defined (finite) velocity. A land neighbour counts as
