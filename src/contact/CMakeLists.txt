@@ -1,5 +1,6 @@
 floes_add_module(contact
   SOURCES
+    force_split.cpp
     hooke.cpp
     walls.cpp
   DEPS floes_neighbors floes_elements floes_core)

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "contact/force_split.hpp"
 #include "core/domain.hpp"
 #include "elements/element_store.hpp"
 #include "neighbors/pair_list.hpp"
@@ -80,6 +81,17 @@ class ContactModel {
   /// On a local copy, after the halo that carried deferred_halo_fields(): finish what depends
   /// on the ghosts' new values (every rank calls it at the same point).
   virtual void after_halo(ElementStore& local_elements, const PairList& local_pairs) {}
+  /// On a local copy: whether the window may run the forces in two passes around the
+  /// sub-step's halo message (force_split.hpp). The window then reorders its pairs with
+  /// split_pairs before localize() and calls add_forces_owned (both elements owned; the ghosts
+  /// may not have arrived) and add_forces_ghost (the rest) instead of add_forces: together
+  /// the same bits as add_forces over the list in its old order. Only for models without
+  /// deferred_halo_fields().
+  virtual bool splits_forces() const { return false; }
+  virtual void add_forces_owned(ElementStore& local_elements, const PairList& local_pairs,
+                                const ForceSplit& split, double dt) {}
+  virtual void add_forces_ghost(ElementStore& local_elements, const PairList& local_pairs,
+                                const ForceSplit& split, double dt) {}
 };
 
 }  // namespace floes

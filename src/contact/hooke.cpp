@@ -96,12 +96,24 @@ struct Scratch {
   alignas(64) double fx[kBlock], fy[kBlock], ti[kBlock], tj[kBlock];
 };
 
-template <bool kShift>
+// What pass 2 does with a block's results: kAll adds them to both elements (one pass over the
+// whole list); kOwned (the owned pass of a ForceSplit) adds them to the elements that are not
+// late and keeps the results of the pairs with a late element; kKeep (the ghost pass) only
+// keeps them (the Model then adds them in list order, add_split_late).
+enum class Pass { kAll, kOwned, kKeep };
+
+struct Kept {
+  const std::uint8_t* late = nullptr;
+  HookeContact::PairForce* out = nullptr;  // the next result goes to out[next]
+  std::size_t next = 0;
+};
+
+template <bool kShift, Pass kPass>
 [[gnu::always_inline]] inline void hooke_range(const HookeParams& p, ElementStore& e,
                                                const PairList& pairs, std::size_t begin,
                                                std::size_t end, const double* __restrict m_eff,
                                                double* __restrict xi_x, double* __restrict xi_y,
-                                               double dt) {
+                                               double dt, Kept& kept) {
   const double* __restrict x = e.x.data();
   const double* __restrict y = e.y.data();
   const double* __restrict vx = e.vx.data();
@@ -115,6 +127,7 @@ template <bool kShift>
   const std::uint32_t* __restrict pj = pairs.j.data();
   const double* __restrict sx = kShift ? pairs.shift_x.data() : nullptr;
   const double* __restrict sy = kShift ? pairs.shift_y.data() : nullptr;
+  const std::uint8_t* __restrict late = kept.late;
   Scratch sc;
   for (std::size_t b0 = begin; b0 < end; b0 += kBlock) {
     const std::size_t nb = std::min(kBlock, end - b0);
@@ -152,12 +165,24 @@ template <bool kShift>
     }
     for (std::size_t q = 0; q < nb; ++q) {
       const std::uint32_t i = bi[q], j = bj[q];
-      fx[i] += sc.fx[q];
-      fy[i] += sc.fy[q];
-      tq[i] += sc.ti[q];
-      fx[j] -= sc.fx[q];
-      fy[j] -= sc.fy[q];
-      tq[j] += sc.tj[q];
+      if constexpr (kPass == Pass::kKeep) {
+        kept.out[kept.next++] = {sc.fx[q], sc.fy[q], sc.ti[q], sc.tj[q]};
+        continue;
+      }
+      const bool li = kPass == Pass::kOwned && late[i];
+      const bool lj = kPass == Pass::kOwned && late[j];
+      if (!li) {
+        fx[i] += sc.fx[q];
+        fy[i] += sc.fy[q];
+        tq[i] += sc.ti[q];
+      }
+      if (!lj) {
+        fx[j] -= sc.fx[q];
+        fy[j] -= sc.fy[q];
+        tq[j] += sc.tj[q];
+      }
+      if (kPass == Pass::kOwned && (li || lj))
+        kept.out[kept.next++] = {sc.fx[q], sc.fy[q], sc.ti[q], sc.tj[q]};
     }
   }
 }
@@ -165,33 +190,36 @@ template <bool kShift>
 // The loop body instantiated at each instruction-set level (neighbors/isa.hpp): the same
 // operations in the same order at every level, so the results are identical bit for bit.
 using RangeFn = void (*)(const HookeParams&, ElementStore&, const PairList&, std::size_t,
-                         std::size_t, const double*, double*, double*, double);
+                         std::size_t, const double*, double*, double*, double, Kept&);
 
-template <bool kShift>
-void range_baseline(const HookeParams& p, ElementStore& e, const PairList& pairs,
-                    std::size_t begin, std::size_t end, const double* m_eff, double* xi_x,
-                    double* xi_y, double dt) {
-  hooke_range<kShift>(p, e, pairs, begin, end, m_eff, xi_x, xi_y, dt);
+template <bool kShift, Pass kPass>
+void range_baseline(const HookeParams& p, ElementStore& e, const PairList& pairs, std::size_t begin,
+                    std::size_t end, const double* m_eff, double* xi_x, double* xi_y, double dt,
+                    Kept& kept) {
+  hooke_range<kShift, kPass>(p, e, pairs, begin, end, m_eff, xi_x, xi_y, dt, kept);
 }
-template <bool kShift>
+template <bool kShift, Pass kPass>
 FLOES_TARGET_AVX2 void range_avx2(const HookeParams& p, ElementStore& e, const PairList& pairs,
                                   std::size_t begin, std::size_t end, const double* m_eff,
-                                  double* xi_x, double* xi_y, double dt) {
-  hooke_range<kShift>(p, e, pairs, begin, end, m_eff, xi_x, xi_y, dt);
+                                  double* xi_x, double* xi_y, double dt, Kept& kept) {
+  hooke_range<kShift, kPass>(p, e, pairs, begin, end, m_eff, xi_x, xi_y, dt, kept);
 }
-template <bool kShift>
-FLOES_TARGET_AVX512 void range_avx512(const HookeParams& p, ElementStore& e,
-                                      const PairList& pairs, std::size_t begin, std::size_t end,
-                                      const double* m_eff, double* xi_x, double* xi_y,
-                                      double dt) {
-  hooke_range<kShift>(p, e, pairs, begin, end, m_eff, xi_x, xi_y, dt);
+template <bool kShift, Pass kPass>
+FLOES_TARGET_AVX512 void range_avx512(const HookeParams& p, ElementStore& e, const PairList& pairs,
+                                      std::size_t begin, std::size_t end, const double* m_eff,
+                                      double* xi_x, double* xi_y, double dt, Kept& kept) {
+  hooke_range<kShift, kPass>(p, e, pairs, begin, end, m_eff, xi_x, xi_y, dt, kept);
 }
 
+template <Pass kPass>
 RangeFn range_fn(Isa isa, bool shift) {
   switch (isa) {
-    case Isa::Avx512: return shift ? &range_avx512<true> : &range_avx512<false>;
-    case Isa::Avx2: return shift ? &range_avx2<true> : &range_avx2<false>;
-    default: return shift ? &range_baseline<true> : &range_baseline<false>;
+    case Isa::Avx512:
+      return shift ? &range_avx512<true, kPass> : &range_avx512<false, kPass>;
+    case Isa::Avx2:
+      return shift ? &range_avx2<true, kPass> : &range_avx2<false, kPass>;
+    default:
+      return shift ? &range_baseline<true, kPass> : &range_baseline<false, kPass>;
   }
 }
 
@@ -205,11 +233,64 @@ void HookeContact::add_forces(ElementStore& e, const PairList& pairs, const Doma
                               double dt) {
   check_aligned(pairs);
   const std::size_t split = pairs.has_shifts() ? pairs.shifted_begin : pairs.size();
-  range_fn(isa_, false)(params_, e, pairs, 0, split, m_eff_.data(), xi_x_.data(),
-                        xi_y_.data(), dt);
+  Kept none;
+  range_fn<Pass::kAll>(isa_, false)(params_, e, pairs, 0, split, m_eff_.data(), xi_x_.data(),
+                                    xi_y_.data(), dt, none);
   if (pairs.has_shifts()) {
-    range_fn(isa_, true)(params_, e, pairs, split, pairs.size(), m_eff_.data(), xi_x_.data(),
-                         xi_y_.data(), dt);
+    range_fn<Pass::kAll>(isa_, true)(params_, e, pairs, split, pairs.size(), m_eff_.data(),
+                                     xi_x_.data(), xi_y_.data(), dt, none);
+  }
+}
+
+void HookeContact::add_forces_owned(ElementStore& e, const PairList& pairs, const ForceSplit& split,
+                                    double dt) {
+  check_aligned(pairs);
+  kept_.resize(split.kept);
+  Kept k{split.late.data(), kept_.data(), 0};
+  range_fn<Pass::kOwned>(isa_, false)(params_, e, pairs, 0, split.owned_end, m_eff_.data(),
+                                      xi_x_.data(), xi_y_.data(), dt, k);
+  if (pairs.has_shifts()) {
+    range_fn<Pass::kOwned>(isa_, true)(params_, e, pairs, pairs.shifted_begin,
+                                       split.shifted_owned_end, m_eff_.data(), xi_x_.data(),
+                                       xi_y_.data(), dt, k);
+  }
+  if (k.next != split.kept) throw std::logic_error("HookeContact: the force split is stale");
+}
+
+void HookeContact::add_forces_ghost(ElementStore& e, const PairList& pairs, const ForceSplit& split,
+                                    double dt) {
+  check_aligned(pairs);
+  ghost_.resize(split.ghost_pairs);
+  Kept k{split.late.data(), ghost_.data(), 0};
+  const std::size_t sb = pairs.has_shifts() ? pairs.shifted_begin : pairs.size();
+  range_fn<Pass::kKeep>(isa_, false)(params_, e, pairs, split.owned_end, sb, m_eff_.data(),
+                                     xi_x_.data(), xi_y_.data(), dt, k);
+  if (pairs.has_shifts()) {
+    range_fn<Pass::kKeep>(isa_, true)(params_, e, pairs, split.shifted_owned_end, pairs.size(),
+                                      m_eff_.data(), xi_x_.data(), xi_y_.data(), dt, k);
+  }
+  if (k.next != split.ghost_pairs) throw std::logic_error("HookeContact: the force split is stale");
+  // The late elements' sums, in list order.
+  double* __restrict fx = e.fx.data();
+  double* __restrict fy = e.fy.data();
+  double* __restrict tq = e.torque.data();
+  const std::uint8_t* late = split.late.data();
+  for (std::size_t m = 0; m < split.late_pair.size(); ++m) {
+    const std::uint32_t q = split.late_pair[m];
+    const std::int32_t src = split.late_source[m];
+    const PairForce& r = src >= 0 ? kept_[static_cast<std::size_t>(src)]
+                                  : ghost_[static_cast<std::size_t>(-1 - src)];
+    const std::uint32_t i = pairs.i[q], j = pairs.j[q];
+    if (late[i]) {
+      fx[i] += r.fx;
+      fy[i] += r.fy;
+      tq[i] += r.ti;
+    }
+    if (late[j]) {
+      fx[j] -= r.fx;
+      fy[j] -= r.fy;
+      tq[j] += r.tj;
+    }
   }
 }
 

@@ -135,6 +135,16 @@ class HookeContact : public ContactModel {
                    const LocalView& view, std::vector<char>& out) const override;
   void unpack_window(const ElementStore& full_elements, const PairList& full_pairs,
                      const std::vector<std::vector<char>>& packed) override;
+  /// The two-pass forces of a window (force_split.hpp).
+  bool splits_forces() const override { return true; }
+  void add_forces_owned(ElementStore& elements, const PairList& pairs, const ForceSplit& split,
+                        double dt) override;
+  void add_forces_ghost(ElementStore& elements, const PairList& pairs, const ForceSplit& split,
+                        double dt) override;
+  /// One pair's force on i (on j: minus it) and torques, kept between the two passes.
+  struct PairForce {
+    double fx, fy, ti, tj;
+  };
 
   /// Recompute the reduced mass of every listed pair from the store (call after masses or
   /// kinds change between rebuilds; on_rebuild does it).
@@ -176,6 +186,7 @@ class HookeContact : public ContactModel {
   PairHistory history_;
   bool tracking_ = false;
   std::vector<double> xi_x_, xi_y_, m_eff_;
+  std::vector<PairForce> kept_, ghost_;  // two-pass forces: results between the passes
 };
 
 }  // namespace floes

@@ -543,6 +543,15 @@ void Model::rebuild_neighbors() {
 }
 
 void Model::compute_forces(double dt) {
+  if (win_.open && win_.split) {
+    if (!win_.owned_forces_done) {
+      win_.e.clear_forces();
+      win_.contact->add_forces_owned(win_.e, win_.pairs, win_.force_split, dt);
+    }
+    win_.contact->add_forces_ghost(win_.e, win_.pairs, win_.force_split, dt);
+    win_.owned_forces_done = false;
+    return;
+  }
   if (win_.open) {
     win_.e.clear_forces();
     win_.contact->add_forces(win_.e, win_.pairs, domain_, dt);
@@ -595,7 +604,18 @@ void Model::run_dynamics(double dt_couple) {
       moved = drift_range(win_.e, win_.own_lo, win_.own_hi, dt);
       // Ghost positions and velocities, what the contact model deferred from the last
       // sub-step (ridged footprints), and the largest step of all ranks: one message.
-      halo_max(win_.halo_fields, &moved);
+      halo_post(win_.halo_fields, &moved);
+      // While it travels, the forces between owned elements (force_split.hpp), when no step
+      // that passes the guard below can make the pair list stale: the same decision on
+      // every rank. (2x: the guard compares a rounded dt * max |v|.)
+      if (win_.split && !needs_rebuild_ && neighbors_->keeps_list(2.0 * dt * max_speed_)) {
+        lap(t, times_.integrate);
+        win_.e.clear_forces();
+        win_.contact->add_forces_owned(win_.e, win_.pairs, win_.force_split, dt);
+        win_.owned_forces_done = true;
+        lap(t, times_.forces);
+      }
+      halo_wait(win_.halo_fields, &moved);
       win_.contact->after_halo(win_.e, win_.pairs);
     } else {
       kick_blocks(kick_arrays(), 0.5 * dt);
@@ -605,7 +625,14 @@ void Model::run_dynamics(double dt_couple) {
     }
     // Instability guard inside the step: drift returns dt · max |v| (a NaN speed makes it
     // NaN, which fails the test too). In a window every rank sees the same maximum.
+    bool forces_done = false;
     if (!(moved <= dt * max_speed_)) {
+      if (win_.open && win_.owned_forces_done) {
+        // The window closes with the forces of the sub-step complete (the pair springs have
+        // advanced); they stand for the full model's.
+        compute_forces(dt);
+        forces_done = true;
+      }
       if (win_.open) close_window();
       check_state(time_ + (s + 1) * dt);
     }
@@ -619,6 +646,8 @@ void Model::run_dynamics(double dt_couple) {
         rebuild = neighbors_->needs_rebuild(elements_, domain_, moved);
       }
       if (rebuild) {
+        if (win_.owned_forces_done || forces_done)
+          throw std::logic_error("Model: a neighbor rebuild after the owned-pair forces");
         if (win_.open) close_window();
         if (drag) gather_ocean_stress();  // before the reorder moves elements between blocks
         rebuild_neighbors();
@@ -626,7 +655,7 @@ void Model::run_dynamics(double dt_couple) {
       }
     }
     lap(t, times_.neighbors);
-    compute_forces(dt);
+    if (!forces_done) compute_forces(dt);
     lap(t, times_.forces);
     KickArrays second = kick_arrays();
     if (drag) {  // the time-mean ocean stress of the step, from the second half kick
@@ -834,6 +863,9 @@ void Model::open_window() {
     w.pair_full.push_back(static_cast<std::uint32_t>(k));
   }
   if (fp.shifted_begin >= fp.size()) pl.shifted_begin = pl.size();
+  w.split = contact_->splits_forces();
+  w.owned_forces_done = false;
+  if (w.split) w.force_split = split_pairs(pl, w.pair_full, w.owned);
   w.contact = contact_->localize(elements_, fp, w.e, w.pairs, w.view());
   if (!w.contact) throw std::logic_error("Model: the contact model has no decomposed form");
   w.deferred = w.contact->deferred_halo_fields(w.e);
@@ -879,12 +911,18 @@ bool Model::rebalance_pays(int substeps_left) {
 }
 
 void Model::halo_max(const std::vector<std::vector<double>*>& arrays, double* vmax) {
+  halo_post(arrays, vmax);
+  halo_wait(arrays, vmax);
+}
+
+void Model::halo_post(const std::vector<std::vector<double>*>& arrays, const double* vmax) {
   Window& w = win_;
   const std::size_t na = arrays.size();
   // The maximum rides on the halo messages when every rank sends to every other; otherwise
-  // it takes an all-reduce of its own.
+  // halo_wait takes an all-reduce of its own.
   const bool ride = vmax && w.complete;
   const int me = comm_.rank();
+  comm_.exchange_wait_send();  // the last halo's sends still read send_buf
   for (std::size_t r = 0; r < w.send.size(); ++r) {
     const std::size_t extra = ride && static_cast<int>(r) != me ? 1 : 0;
     std::vector<double>& sb = w.send_buf[r];
@@ -895,8 +933,15 @@ void Model::halo_max(const std::vector<std::vector<double>*>& arrays, double* vm
     if (extra) sb[q] = *vmax;
     w.recv_buf[r].resize(na * w.recv[r].size() + extra);
   }
+  comm_.exchange_begin(w.send_buf, w.recv_buf);
+}
+
+void Model::halo_wait(const std::vector<std::vector<double>*>& arrays, double* vmax) {
+  Window& w = win_;
+  const bool ride = vmax && w.complete;
+  const int me = comm_.rank();
   auto t = StageClock::now();
-  comm_.exchange(w.send_buf, w.recv_buf);
+  comm_.exchange_wait_recv();
   lap(t, times_.halo);
   double m = vmax ? *vmax : 0.0;
   for (std::size_t r = 0; r < w.recv.size(); ++r) {
@@ -922,6 +967,7 @@ void Model::close_window() {
     halo_max(w.deferred, nullptr);
     w.contact->after_halo(w.e, w.pairs);
   }
+  comm_.exchange_wait_send();
   // 1. The owned blocks of what the dynamics changes, then every block on every rank.
   const std::size_t lo = w.offsets[comm_.rank()];
   std::vector<double*> full;

@@ -169,6 +169,10 @@ class Model {
   /// Refresh the ghost copies of the listed arrays of the window's store from their owners
   /// (collective); with vmax, also replace *vmax by its maximum over the ranks.
   void halo_max(const std::vector<std::vector<double>*>& arrays, double* vmax);
+  /// halo_max in two halves (work may run between them): post the messages, then wait for
+  /// the ghosts' values and the maximum.
+  void halo_post(const std::vector<std::vector<double>*>& arrays, const double* vmax);
+  void halo_wait(const std::vector<std::vector<double>*>& arrays, double* vmax);
   KickArrays window_kick_arrays();
   void gather_ocean_stress();
   void gather_velocities();
@@ -185,6 +189,10 @@ class Model {
     std::vector<std::uint8_t> owned;
     std::size_t own_lo = 0, own_hi = 0;  // owned elements in the local order
     std::unique_ptr<ContactModel> contact;
+    // Two-pass forces (force_split.hpp, when the contact model splits_forces()): the pairs
+    // were reordered by split_pairs; owned_forces_done: this sub-step's owned pass has run.
+    bool split = false, owned_forces_done = false;
+    ForceSplit force_split;
     // Arrays of e (and of contact) in each sub-step's halo: positions, angles, velocities
     // and the contact model's deferred_halo_fields() (also sent once at the close).
     std::vector<std::vector<double>*> halo_fields, deferred;

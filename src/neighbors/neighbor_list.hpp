@@ -64,6 +64,13 @@ class NeighborList {
                      const std::vector<std::uint32_t>& full_index, std::size_t begin,
                      std::size_t end, const std::function<double(double)>& global_max);
 
+  /// True when the next needs_rebuild call is sure to answer false for any step displacement
+  /// up to max_step (m): the list is built and the displacement bound has room for max_step.
+  /// A caller can then start work on the current pairs before the step's displacement is known.
+  bool keeps_list(double max_step) const {
+    return built_ && bound_ + max_step <= 0.5 * params_.skin;
+  }
+
   const PairList& pairs() const { return pairs_; }
   const NeighborParams& params() const { return params_; }
   /// Number of builds so far.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <climits>
 #include <cstdlib>
+#include <stdexcept>
 #include <string>
 
 #include "core/error.hpp"
@@ -27,6 +28,7 @@ int checked_int(std::size_t n, const char* what) {
 
 struct Comm::Impl {
   MPI_Comm comm = MPI_COMM_WORLD;
+  mutable std::vector<MPI_Request> recv_pending, send_pending;  // of exchange_begin
 };
 
 namespace {
@@ -218,28 +220,49 @@ void Comm::allgatherv_bytes(const void* data, std::size_t bytes, std::vector<cha
 
 void Comm::exchange(const std::vector<std::vector<double>>& send,
                     std::vector<std::vector<double>>& recv) const {
+  exchange_begin(send, recv);
+  exchange_wait_recv();
+  exchange_wait_send();
+}
+
+void Comm::exchange_begin(const std::vector<std::vector<double>>& send,
+                          std::vector<std::vector<double>>& recv) const {
   if (send.size() != static_cast<std::size_t>(size_) || recv.size() != send.size())
     throw Error("parallel: exchange needs one send and one receive buffer per rank");
   if (!impl_) return;
-  std::vector<MPI_Request> req;
-  req.reserve(2 * size_);
+  exchange_wait_send();
+  if (!impl_->recv_pending.empty())
+    throw std::logic_error("parallel: exchange_begin before the last exchange's receives");
   for (int r = 0; r < size_; ++r) {
     if (r == rank_ || recv[r].empty()) continue;
-    req.emplace_back();
+    impl_->recv_pending.emplace_back();
     check(MPI_Irecv(recv[r].data(), checked_int(recv[r].size(), "exchange"), MPI_DOUBLE, r, 71,
-                    impl_->comm, &req.back()),
+                    impl_->comm, &impl_->recv_pending.back()),
           "MPI_Irecv");
   }
   for (int r = 0; r < size_; ++r) {
     if (r == rank_ || send[r].empty()) continue;
-    req.emplace_back();
+    impl_->send_pending.emplace_back();
     check(MPI_Isend(send[r].data(), checked_int(send[r].size(), "exchange"), MPI_DOUBLE, r, 71,
-                    impl_->comm, &req.back()),
+                    impl_->comm, &impl_->send_pending.back()),
           "MPI_Isend");
   }
-  if (!req.empty())
-    check(MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE),
-          "MPI_Waitall");
+}
+
+namespace {
+void wait_all(std::vector<MPI_Request>& req) {
+  if (req.empty()) return;
+  check(MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
+  req.clear();
+}
+}  // namespace
+
+void Comm::exchange_wait_recv() const {
+  if (impl_) wait_all(impl_->recv_pending);
+}
+
+void Comm::exchange_wait_send() const {
+  if (impl_) wait_all(impl_->send_pending);
 }
 
 void Comm::alltoallv_bytes(const std::vector<std::vector<char>>& send,
@@ -331,6 +354,13 @@ void Comm::exchange(const std::vector<std::vector<double>>& send,
   if (send.size() != 1 || recv.size() != 1)
     throw Error("parallel: exchange needs one send and one receive buffer per rank");
 }
+
+void Comm::exchange_begin(const std::vector<std::vector<double>>& send,
+                          std::vector<std::vector<double>>& recv) const {
+  exchange(send, recv);
+}
+void Comm::exchange_wait_recv() const {}
+void Comm::exchange_wait_send() const {}
 
 void Comm::alltoallv_bytes(const std::vector<std::vector<char>>& send,
                            std::vector<std::vector<char>>& recv) const {

@@ -113,6 +113,16 @@ class Comm {
   /// (a rank does not send to itself; send[0] and recv[0] must be empty).
   void exchange(const std::vector<std::vector<double>>& send,
                 std::vector<std::vector<double>>& recv) const;
+  /// The same exchange in parts, so that work can run while the messages travel:
+  /// exchange_begin posts it (first completing the sends of an earlier exchange_begin), and
+  /// exchange_wait_recv returns once every recv[r] is filled. The sends complete at the next
+  /// exchange_begin or exchange_wait_send: until then `send` must stay as it is, and `recv`
+  /// must stay untouched until exchange_wait_recv. Not waiting for the sends at once is what
+  /// spares a rank from waiting until its neighbours come to receive.
+  void exchange_begin(const std::vector<std::vector<double>>& send,
+                      std::vector<std::vector<double>>& recv) const;
+  void exchange_wait_recv() const;
+  void exchange_wait_send() const;
 
   /// Root's v (length and values) on every rank.
   template <class T>

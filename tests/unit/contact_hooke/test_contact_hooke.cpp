@@ -2,12 +2,13 @@
 // Coulomb cap, torque signs, fixed partners, and momentum balance over a packing.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <numeric>
 #include <random>
 
+#include "contact/force_split.hpp"
 #include "contact/hooke.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
@@ -321,6 +322,73 @@ TEST(HookeContact, EveryInstructionSetGivesTheSameBits) {
     ++compared;
   }
   if (compared == 0) GTEST_SKIP() << "this CPU has only the baseline instruction set";
+}
+
+TEST(HookeContact, TwoPassForcesGiveTheOnePassBits) {
+  // The window's two passes around the halo (contact/force_split.hpp): the pairs between
+  // "owned" elements first, then those with a "ghost", on the reordered list, give every
+  // element the forces and every pair the spring of one pass over the list in its order, bit
+  // for bit, over several sub-steps with periodic image shifts and fixed partners.
+  Domain d{0, 20, 0, 20, true, true};
+  ElementStore e1 = packing(900, d, 11, 0.1);
+  NeighborList nl({0.1, true});
+  nl.build(e1, d);
+  std::vector<std::uint8_t> owned(e1.size());
+  for (std::size_t k = 0; k < e1.size(); ++k) owned[k] = e1.x[k] < 7.0 || e1.y[k] > 15.0;
+  // The pairs with an owned element, in list order (as a window takes them).
+  PairList one;
+  std::vector<std::uint32_t> full;
+  const PairList& fp = nl.pairs();
+  for (std::size_t k = 0; k < fp.size(); ++k) {
+    if (k == fp.shifted_begin) one.shifted_begin = one.size();
+    if (!owned[fp.i[k]] && !owned[fp.j[k]]) continue;
+    one.i.push_back(fp.i[k]);
+    one.j.push_back(fp.j[k]);
+    one.shift_x.push_back(fp.shift_x[k]);
+    one.shift_y.push_back(fp.shift_y[k]);
+    full.push_back(static_cast<std::uint32_t>(one.size() - 1));
+  }
+  PairList two = one;
+  const ForceSplit split = split_pairs(two, full, owned);
+  EXPECT_GT(split.owned_end, 0u);
+  EXPECT_GT(split.shifted_owned_end, two.shifted_begin);  // owned pairs across the period
+  EXPECT_GT(split.ghost_pairs, 0u);
+  EXPECT_GT(split.kept, 0u);
+  ElementStore e2 = e1;
+  const HookeParams p = HookeParams::lammps(1e4, 5.0, 0.3);
+  HookeContact c1(p), c2(p);
+  c1.on_rebuild(e1, one);
+  c2.on_rebuild(e2, two);
+  auto step = [](ElementStore& e) {
+    for (std::size_t k = 0; k < e.size(); ++k) {
+      e.vx[k] += 1e-3 * e.fx[k] / e.mass[k];
+      e.vy[k] += 1e-3 * e.fy[k] / e.mass[k];
+      e.x[k] += 1e-3 * e.vx[k];
+      e.y[k] += 1e-3 * e.vy[k];
+    }
+  };
+  for (int s = 0; s < 4; ++s) {
+    e1.clear_forces();
+    c1.add_forces(e1, one, d, 1e-3);
+    e2.clear_forces();
+    c2.add_forces_owned(e2, two, split, 1e-3);
+    c2.add_forces_ghost(e2, two, split, 1e-3);
+    step(e1);
+    step(e2);
+  }
+  for (std::size_t k = 0; k < e1.size(); ++k) {
+    ASSERT_EQ(std::memcmp(&e1.fx[k], &e2.fx[k], sizeof(double)), 0) << k;
+    ASSERT_EQ(std::memcmp(&e1.fy[k], &e2.fy[k], sizeof(double)), 0) << k;
+    ASSERT_EQ(std::memcmp(&e1.torque[k], &e2.torque[k], sizeof(double)), 0) << k;
+    ASSERT_EQ(std::memcmp(&e1.x[k], &e2.x[k], sizeof(double)), 0) << k;
+  }
+  std::size_t sliding = 0;
+  for (std::size_t q = 0; q < two.size(); ++q) {
+    ASSERT_EQ(std::memcmp(&c1.spring_x()[full[q]], &c2.spring_x()[q], sizeof(double)), 0) << q;
+    ASSERT_EQ(std::memcmp(&c1.spring_y()[full[q]], &c2.spring_y()[q], sizeof(double)), 0) << q;
+    sliding += c2.spring_x()[q] != 0.0;
+  }
+  EXPECT_GT(sliding, 100u);
 }
 
 TEST(HookeContact, UnsupportedInstructionSetIsAConfigError) {

@@ -1,0 +1,74 @@
+#include "contact/force_split.hpp"
+
+#include <stdexcept>
+
+namespace floes {
+
+namespace {
+template <class T>
+void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
+  std::vector<T> out(order.size());
+  for (std::size_t q = 0; q < order.size(); ++q) out[q] = v[order[q]];
+  v.swap(out);
+}
+}  // namespace
+
+ForceSplit split_pairs(PairList& p, std::vector<std::uint32_t>& pair_full,
+                       const std::vector<std::uint8_t>& owned) {
+  const std::size_t n = p.size();
+  const std::size_t sb = p.shifted_begin < n ? p.shifted_begin : n;
+  if (pair_full.size() != n) throw std::logic_error("split_pairs: pair_full is not aligned");
+  ForceSplit s;
+  s.late.resize(owned.size());
+  for (std::size_t k = 0; k < owned.size(); ++k) s.late[k] = owned[k] ? 0 : 1;
+  std::vector<std::uint8_t> ghost(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = p.i[k], j = p.j[k];
+    if (!owned[i] && !owned[j])
+      throw std::logic_error("split_pairs: a pair without an owned element");
+    ghost[k] = !owned[i] || !owned[j];
+    if (ghost[k]) s.late[i] = s.late[j] = 1;
+  }
+  std::vector<std::uint32_t> order;
+  order.reserve(n);
+  auto part = [&](std::size_t b, std::size_t e, bool want_ghost) {
+    for (std::size_t k = b; k < e; ++k)
+      if (static_cast<bool>(ghost[k]) == want_ghost) order.push_back(static_cast<std::uint32_t>(k));
+  };
+  part(0, sb, false);
+  s.owned_end = order.size();
+  part(0, sb, true);
+  part(sb, n, false);
+  s.shifted_owned_end = order.size();
+  part(sb, n, true);
+  permute(p.i, order);
+  permute(p.j, order);
+  if (p.has_shifts()) {
+    permute(p.shift_x, order);
+    permute(p.shift_y, order);
+  }
+  permute(pair_full, order);
+  // Where each pair's result is found in the ghost pass (in processing order of each pass).
+  std::vector<std::int32_t> source(n, 0);
+  auto has_late = [&](std::size_t q) { return s.late[p.i[q]] || s.late[p.j[q]]; };
+  std::int32_t slot = 0, g = 0;
+  for (std::size_t q = 0; q < s.owned_end; ++q)
+    if (has_late(q)) source[q] = slot++;
+  for (std::size_t q = sb; q < s.shifted_owned_end; ++q)
+    if (has_late(q)) source[q] = slot++;
+  for (std::size_t q = s.owned_end; q < sb; ++q) source[q] = -1 - g++;
+  for (std::size_t q = s.shifted_owned_end; q < n; ++q) source[q] = -1 - g++;
+  s.kept = static_cast<std::size_t>(slot);
+  s.ghost_pairs = static_cast<std::size_t>(g);
+  std::vector<std::uint32_t> pos(n);
+  for (std::size_t q = 0; q < n; ++q) pos[order[q]] = static_cast<std::uint32_t>(q);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t q = pos[k];
+    if (!has_late(q)) continue;
+    s.late_pair.push_back(q);
+    s.late_source.push_back(source[q]);
+  }
+  return s;
+}
+
+}  // namespace floes
