@@ -8,11 +8,15 @@
 #                        [--duration '10 s'] [--bonded-duration '2 min'] [--lammps-steps 3000]
 #                        [--rx 5 --ry 2] [--dynamics decomposed|replicated]
 #                        [--data data.jammed] [--work /tmp/floes_mpi_bench] [--no-lammps]
+#                        [--cases "bonded hooke p1"]
 #
 # floes cases (the default scene, resized: --radius km gives the element count):
 #   bonded: hopkins bonds with drag and Coriolis (P2-like: bonds, implicit drag half kicks)
 #   hooke:  the same sheet with hooke contacts and no drag (P1-like: explicit kicks)
-# Both run with parallel.dynamics = --dynamics (decomposed: each rank advances its own
+#   p1:     P1 itself: the LAMMPS peer's packing (data.jammed, replicated --rx x --ry), contact
+#           law, time step and skin through `floes run` (configs/p1_packing.yaml, the element
+#           file from scripts/p1_packing.py), --lammps-steps sub-steps: the problem LAMMPS runs
+# All run with parallel.dynamics = --dynamics (decomposed: each rank advances its own
 # elements with ghosts; replicated: every rank does every pair, drag kicks split).
 # --radius 1.4 gives ~100k elements, 0.44 ~1M; LAMMPS --rx 10 --ry 10 gives 1M.
 # LAMMPS: ../shared/peers/lammps in.bench (gran/hooke/history), rx × ry copies of the jammed
@@ -20,7 +24,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 reps=3; floes="$here/build/src/driver/floes"; radius=1.4; duration="10 s"; bduration="2 min"
-dynamics=decomposed
+dynamics=decomposed; cases="bonded hooke p1"
 lsteps=3000; rx=5; ry=2; data=""; work=/tmp/floes_mpi_bench; lammps=1
 peer="$here/../shared/peers/lammps"; [ -d "$peer" ] || peer=/work/shared/peers/lammps
 while [ $# -gt 0 ]; do
@@ -37,16 +41,20 @@ while [ $# -gt 0 ]; do
     --data) data="$2"; shift 2 ;;
     --work) work="$2"; shift 2 ;;
     --no-lammps) lammps=0; shift ;;
+    --cases) cases="$2"; shift 2 ;;
     *) echo "bench_mpi.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
 [ -x "$floes" ] || { echo "bench_mpi.sh: $floes not found (build first, or --floes PATH)" >&2; exit 2; }
 mkdir -p "$work"
 mpirun_n() { local n="$1"; shift; mpirun --allow-run-as-root --oversubscribe -np "$n" "$@"; }
-if [ "$lammps" = 1 ]; then
+if [ "$lammps" = 1 ] || [[ " $cases " == *" p1 "* ]]; then
   cp "$peer/in.bench" "$peer/in.prep" "$work/"
   if [ -n "$data" ]; then cp "$data" "$work/data.jammed"; fi
   if [ ! -s "$work/data.jammed" ]; then (cd "$work" && lmp -in in.prep -log log.prep -screen none); fi
+fi
+if [[ " $cases " == *" p1 "* ]]; then
+  /usr/bin/python3 "$here/scripts/p1_packing.py" "$work/data.jammed" "$rx" "$ry" "$work/p1_packing.txt" > /dev/null
 fi
 scene="$here/configs/default.yaml"
 common=(--set "packing.radius=$radius km" --set io.history.enabled=false
@@ -54,15 +62,18 @@ common=(--set "packing.radius=$radius km" --set io.history.enabled=false
 # bonded: the scene's own sub-step (~0.8 s at 1.4 km), a longer span for enough sub-steps;
 # hooke: the sub-step capped (dynamics.max_substep) so that the packing stays put
 bd=${bduration// /}; hd=${duration// /}
+p1d=$(python3 -c "print(repr($lsteps * 1.4e-4))")  # P1: LAMMPS's steps of 1.4e-4 s
 declare -A extra=([bonded]="--set run.duration=$bd --set run.coupling_interval=$bd"
-                  [hooke]="--set run.duration=$hd --set run.coupling_interval=$hd --set contact.model=hooke --set dynamics.ocean_drag=false --set contact.hooke.kn=1e7 --set dynamics.max_substep=0.016")
+                  [hooke]="--set run.duration=$hd --set run.coupling_interval=$hd --set contact.model=hooke --set dynamics.ocean_drag=false --set contact.hooke.kn=1e7 --set dynamics.max_substep=0.016"
+                  [p1]="--set run.duration=${p1d}s --set run.coupling_interval=${p1d}s --set packing.file=$work/p1_packing.txt --set grid.nx=$((10 * rx)) --set grid.ny=$((10 * ry))")
 results="$work/results.txt"; : > "$results"
 echo "# $(date -u) $(uptime) | $(nproc) CPUs | parallel.dynamics=$dynamics radius $radius km" | tee -a "$results"
 for rep in $(seq 1 "$reps"); do
-  for case in bonded hooke; do
+  for case in $cases; do
     for np in 1 2; do
+      sc="$scene"; [ "$case" = p1 ] && sc="$here/configs/p1_packing.yaml"
       # shellcheck disable=SC2086
-      out=$(mpirun_n "$np" "$floes" run "$scene" --out "$work/out" "${common[@]}" ${extra[$case]} 2>&1)
+      out=$(mpirun_n "$np" "$floes" run "$sc" --out "$work/out" "${common[@]}" ${extra[$case]} 2>&1)
       n=$(sed -n 's/.*sub-steps, \([0-9]*\) elements.*/\1/p' <<< "$out")
       rate=$(sed -n 's/.* \([0-9.e+]*\) element-steps\/s.*/\1/p' <<< "$out")
       wall=$(sed -n 's/.*wall time \([0-9.]*\) s.*/\1/p' <<< "$out")

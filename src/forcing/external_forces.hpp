@@ -61,6 +61,18 @@ struct KickArrays {
   double* stress_x = nullptr;
   double* stress_y = nullptr;
   double stress_weight = 0.0;
+  /// Elements [b, b + count) of these arrays.
+  KickArrays slice(std::size_t b, std::size_t count) const {
+    KickArrays s = *this;
+    s.n = count;
+    auto at = [b](auto*& p) {
+      if (p) p += b;
+    };
+    at(s.mass), at(s.inertia), at(s.area), at(s.fx), at(s.fy), at(s.fx_ext), at(s.fy_ext);
+    at(s.torque), at(s.uw), at(s.vw), at(s.coriolis), at(s.mobile), at(s.vx), at(s.vy);
+    at(s.omega), at(s.stress_x), at(s.stress_y);
+    return s;
+  }
 };
 
 /// Which implicit terms are active; chosen once at initialization (STYLE rule 2).

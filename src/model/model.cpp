@@ -1036,28 +1036,7 @@ void Model::kick_blocks(const KickArrays& all, double tau) {
   // order, then every rank receives every block. Bit for bit the serial kick.
   const std::vector<std::size_t> off = block_offsets(all.n, comm_.size());
   const std::size_t lo = off[comm_.rank()];
-  KickArrays b = all;
-  b.n = off[comm_.rank() + 1] - lo;
-  auto shift = [lo](auto*& p) {
-    if (p) p += lo;
-  };
-  shift(b.mass);
-  shift(b.inertia);
-  shift(b.area);
-  shift(b.fx);
-  shift(b.fy);
-  shift(b.fx_ext);
-  shift(b.fy_ext);
-  shift(b.torque);
-  shift(b.uw);
-  shift(b.vw);
-  shift(b.coriolis);
-  shift(b.mobile);
-  shift(b.vx);
-  shift(b.vy);
-  shift(b.omega);
-  shift(b.stress_x);
-  shift(b.stress_y);
+  const KickArrays b = all.slice(lo, off[comm_.rank() + 1] - lo);
   half_kick(kick_kind_, ocean_, b, tau);
   // Other ranks' blocks are stale now: gather_velocities() before they are read. Between the
   // second half kick of a sub-step and the first of the next only the plastic pass runs, and
