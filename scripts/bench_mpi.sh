@@ -8,7 +8,7 @@
 #                        [--duration '10 s'] [--bonded-duration '2 min'] [--lammps-steps 3000]
 #                        [--rx 5 --ry 2] [--dynamics decomposed|replicated]
 #                        [--data data.jammed] [--work /tmp/floes_mpi_bench] [--no-lammps]
-#                        [--cases "bonded hooke p1"]
+#                        [--cases "bonded hooke p1"] [--p1-steps N (default: --lammps-steps)]
 #
 # floes cases (the default scene, resized: --radius km gives the element count):
 #   bonded: hopkins bonds with drag and Coriolis (P2-like: bonds, implicit drag half kicks)
@@ -24,7 +24,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 reps=3; floes="$here/build/src/driver/floes"; radius=1.4; duration="10 s"; bduration="2 min"
-dynamics=decomposed; cases="bonded hooke p1"
+dynamics=decomposed; cases="bonded hooke p1"; p1steps=""
 lsteps=3000; rx=5; ry=2; data=""; work=/tmp/floes_mpi_bench; lammps=1
 peer="$here/../shared/peers/lammps"; [ -d "$peer" ] || peer=/work/shared/peers/lammps
 while [ $# -gt 0 ]; do
@@ -42,6 +42,7 @@ while [ $# -gt 0 ]; do
     --work) work="$2"; shift 2 ;;
     --no-lammps) lammps=0; shift ;;
     --cases) cases="$2"; shift 2 ;;
+    --p1-steps) p1steps="$2"; shift 2 ;;
     *) echo "bench_mpi.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -62,7 +63,7 @@ common=(--set "packing.radius=$radius km" --set io.history.enabled=false
 # bonded: the scene's own sub-step (~0.8 s at 1.4 km), a longer span for enough sub-steps;
 # hooke: the sub-step capped (dynamics.max_substep) so that the packing stays put
 bd=${bduration// /}; hd=${duration// /}
-p1d=$(python3 -c "print(repr($lsteps * 1.4e-4))")  # P1: LAMMPS's steps of 1.4e-4 s
+p1d=$(python3 -c "print(repr(${p1steps:-$lsteps} * 1.4e-4))")  # P1: sub-steps of 1.4e-4 s
 declare -A extra=([bonded]="--set run.duration=$bd --set run.coupling_interval=$bd"
                   [hooke]="--set run.duration=$hd --set run.coupling_interval=$hd --set contact.model=hooke --set dynamics.ocean_drag=false --set contact.hooke.kn=1e7 --set dynamics.max_substep=0.016"
                   [p1]="--set run.duration=${p1d}s --set run.coupling_interval=${p1d}s --set packing.file=$work/p1_packing.txt --set grid.nx=$((10 * rx)) --set grid.ny=$((10 * ry))")

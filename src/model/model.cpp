@@ -250,6 +250,14 @@ Model::Model(const Config& cfg, Comm comm) : comm_(std::move(comm)), grid_(Grid:
     tau_ocean_y_.assign(elements_.size(), 0.0);
     rebuild_neighbors();
     compute_forces(0.0);  // forces at t = 0 for the first half kick (no spring increment)
+    if (windowed_) {
+      // A window opened and closed once here, in the set-up: the first window of a run
+      // spends most of its time faulting in its new arrays (1M elements on 2 ranks: open
+      // 0.5 s and close 0.38 s, against 0.08 s and 0.15 s later, when the capacity is
+      // there). The state is unchanged: the window copies it and gives it back.
+      open_window();
+      close_window();
+    }
   }
   remap_and_export();  // weights and gridded state of the initial elements
 }
