@@ -930,7 +930,9 @@ void Model::halo_post(const std::vector<std::vector<double>*>& arrays, const dou
   // halo_wait takes an all-reduce of its own.
   const bool ride = vmax && w.complete;
   const int me = comm_.rank();
+  auto t = StageClock::now();
   comm_.exchange_wait_send();  // the last halo's sends still read send_buf
+  lap(t, times_.halo);         // a wait too: until the neighbours came to receive them
   for (std::size_t r = 0; r < w.send.size(); ++r) {
     const std::size_t extra = ride && static_cast<int>(r) != me ? 1 : 0;
     std::vector<double>& sb = w.send_buf[r];
