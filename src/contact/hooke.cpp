@@ -99,7 +99,7 @@ struct Scratch {
 // What pass 2 does with a block's results: kAll adds them to both elements (one pass over the
 // whole list); kOwned (the owned pass of a ForceSplit) adds them to the elements that are not
 // late and keeps the results of the pairs with a late element; kKeep (the ghost pass) only
-// keeps them (the Model then adds them in list order, add_split_late).
+// keeps them (add_forces_ghost then adds every late element's pairs in list order).
 enum class Pass { kAll, kOwned, kKeep };
 
 struct Kept {

@@ -550,12 +550,15 @@ void Model::rebuild_neighbors() {
   ++stats_.neighbor_builds;
 }
 
+void Model::owned_pair_forces(double dt) {
+  win_.e.clear_forces();
+  win_.contact->add_forces_owned(win_.e, win_.pairs, win_.force_split, dt);
+  win_.owned_forces_done = true;
+}
+
 void Model::compute_forces(double dt) {
   if (win_.open && win_.split) {
-    if (!win_.owned_forces_done) {
-      win_.e.clear_forces();
-      win_.contact->add_forces_owned(win_.e, win_.pairs, win_.force_split, dt);
-    }
+    if (!win_.owned_forces_done) owned_pair_forces(dt);
     win_.contact->add_forces_ghost(win_.e, win_.pairs, win_.force_split, dt);
     win_.owned_forces_done = false;
     return;
@@ -579,25 +582,9 @@ void Model::run_dynamics(double dt_couple) {
   stats_.last_dt_stable = dt_stable;
   auto kick_arrays = [&]() {
     if (win_.open) return window_kick_arrays();
-    KickArrays k;
-    k.n = elements_.size();
-    k.mass = elements_.mass.data();
-    k.inertia = elements_.inertia.data();
-    k.area = elements_.ice_area.data();
-    k.fx = elements_.fx.data();
-    k.fy = elements_.fy.data();
-    k.fx_ext = fext_x_.data();
-    k.fy_ext = fext_y_.data();
-    k.torque = elements_.torque.data();
-    k.uw = uw_.data();
-    k.vw = vw_.data();
-    k.coriolis = coriolis_.data();
-    k.mobile = mobile_.data();
-    k.vx = elements_.vx.data();
-    k.vy = elements_.vy.data();
-    k.omega = elements_.omega.data();
-    return k;
+    return kick_arrays_of(elements_, fext_x_, fext_y_, uw_, vw_, coriolis_, mobile_);
   };
+
   tau_ocean_x_.assign(n, 0.0);
   tau_ocean_y_.assign(n, 0.0);
   const bool drag = kick_kind_ == KickKind::Drag || kick_kind_ == KickKind::DragCoriolis;
@@ -618,9 +605,7 @@ void Model::run_dynamics(double dt_couple) {
       // every rank. (2x: the guard compares a rounded dt * max |v|.)
       if (win_.split && !needs_rebuild_ && neighbors_->keeps_list(2.0 * dt * max_speed_)) {
         lap(t, times_.integrate);
-        win_.e.clear_forces();
-        win_.contact->add_forces_owned(win_.e, win_.pairs, win_.force_split, dt);
-        win_.owned_forces_done = true;
+        owned_pair_forces(dt);
         lap(t, times_.forces);
       }
       halo_wait(win_.halo_fields, &moved);
@@ -724,27 +709,34 @@ void Model::run_dynamics(double dt_couple) {
 // per-pair and per-bond state goes back into the full contact model, and every rank holds
 // the whole state again (thermodynamics, remap, output and restarts see the serial state).
 
+KickArrays Model::kick_arrays_of(ElementStore& e, std::vector<double>& fext_x,
+                                 std::vector<double>& fext_y, std::vector<double>& uw,
+                                 std::vector<double>& vw, std::vector<double>& coriolis,
+                                 std::vector<std::uint8_t>& mobile) {
+  KickArrays k;
+  k.n = e.size();
+  k.mass = e.mass.data();
+  k.inertia = e.inertia.data();
+  k.area = e.ice_area.data();
+  k.fx = e.fx.data();
+  k.fy = e.fy.data();
+  k.fx_ext = fext_x.data();
+  k.fy_ext = fext_y.data();
+  k.torque = e.torque.data();
+  k.uw = uw.data();
+  k.vw = vw.data();
+  k.coriolis = coriolis.data();
+  k.mobile = mobile.data();
+  k.vx = e.vx.data();
+  k.vy = e.vy.data();
+  k.omega = e.omega.data();
+  return k;
+}
+
 KickArrays Model::window_kick_arrays() {
   Window& w = win_;
-  const std::size_t lo = w.own_lo;
-  KickArrays k;
-  k.n = w.own_hi - lo;
-  k.mass = w.e.mass.data() + lo;
-  k.inertia = w.e.inertia.data() + lo;
-  k.area = w.e.ice_area.data() + lo;
-  k.fx = w.e.fx.data() + lo;
-  k.fy = w.e.fy.data() + lo;
-  k.fx_ext = w.fext_x.data() + lo;
-  k.fy_ext = w.fext_y.data() + lo;
-  k.torque = w.e.torque.data() + lo;
-  k.uw = w.uw.data() + lo;
-  k.vw = w.vw.data() + lo;
-  k.coriolis = w.coriolis.data() + lo;
-  k.mobile = w.mobile.data() + lo;
-  k.vx = w.e.vx.data() + lo;
-  k.vy = w.e.vy.data() + lo;
-  k.omega = w.e.omega.data() + lo;
-  return k;
+  return kick_arrays_of(w.e, w.fext_x, w.fext_y, w.uw, w.vw, w.coriolis, w.mobile)
+      .slice(w.own_lo, w.own_hi - w.own_lo);
 }
 
 void Model::open_window() {
@@ -877,6 +869,8 @@ void Model::open_window() {
   w.contact = contact_->localize(elements_, fp, w.e, w.pairs, w.view());
   if (!w.contact) throw std::logic_error("Model: the contact model has no decomposed form");
   w.deferred = w.contact->deferred_halo_fields(w.e);
+  if (w.split && !w.deferred.empty())
+    throw std::logic_error("Model: two-pass forces with deferred halo fields");
   w.halo_fields = {&e.x, &e.y, &e.theta, &e.vx, &e.vy, &e.omega};
   w.halo_fields.insert(w.halo_fields.end(), w.deferred.begin(), w.deferred.end());
   w.send_buf.resize(nr);
