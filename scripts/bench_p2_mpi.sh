@@ -64,7 +64,7 @@ for rep in $(seq 1 "$reps"); do
       breaks=$(($(wc -l < "$work/out/floes_bond_breaks.csv") - 2))
       echo "floes p2 np$np rep$rep elements $n wall $wall s element-steps/s $rate sub-steps $sub breaks $breaks load $(cut -d' ' -f1 /proc/loadavg)" | tee -a "$results"
       if [ "$np" = 2 ]; then
-        grep 'per rank (min-max)' <<< "$out" | sed 's/^/#   /' | tee -a "$results"
+        grep 'per rank (least - most)' <<< "$out" | sed 's/^/#   /' | tee -a "$results"
       fi
     done
   done

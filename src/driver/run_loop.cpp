@@ -119,16 +119,26 @@ int run_scene(const Config& cfg, const RunOptions& opt) {
   std::string spread;
   if (model.comm().parallel()) {
     const StageTimes& tm = model.stage_times();
-    char buf[320];
-    auto mm = [&model](double v) { return std::pair{model.comm().min(v), model.comm().max(v)}; };
-    const auto [f0, f1] = mm(tm.forces);
-    const auto [i0, i1] = mm(tm.integrate);
-    const auto [h0, h1] = mm(tm.halo);
-    const auto [n0, n1] = mm(tm.neighbors);
+    const std::vector<double> t = model.comm().allgatherv(
+        std::vector<double>{tm.forces, tm.integrate, tm.halo, tm.neighbors});
+    // The least and the most of stage k over the ranks, with the rank that took each: a core
+    // that is slower than the others shows as the same rank leading in every run.
+    auto mm = [&t](std::size_t k) {
+      std::size_t lo = k, hi = k;
+      for (std::size_t q = k; q < t.size(); q += 4) {
+        if (t[q] < t[lo]) lo = q;
+        if (t[q] > t[hi]) hi = q;
+      }
+      char b[96];
+      std::snprintf(b, sizeof b, "%.2f s (rank %zu) - %.2f s (rank %zu)", t[lo], lo / 4, t[hi],
+                    hi / 4);
+      return std::string(b);
+    };
+    char buf[480];
     std::snprintf(buf, sizeof buf,
-                  "floes: per rank (min-max): forces %.2f-%.2f s, integrate %.2f-%.2f s (halo "
-                  "messages and waits %.2f-%.2f s), neighbors %.2f-%.2f s\n",
-                  f0, f1, i0, i1, h0, h1, n0, n1);
+                  "floes: per rank (least - most): forces %s, integrate %s (halo messages and "
+                  "waits %s), neighbors %s\n",
+                  mm(0).c_str(), mm(1).c_str(), mm(2).c_str(), mm(3).c_str());
     spread = buf;
   }
   if (!opt.quiet && root) {

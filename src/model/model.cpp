@@ -873,7 +873,7 @@ void Model::open_window() {
     throw std::logic_error("Model: two-pass forces with deferred halo fields");
   w.halo_fields = {&e.x, &e.y, &e.theta, &e.vx, &e.vy, &e.omega};
   w.halo_fields.insert(w.halo_fields.end(), w.deferred.begin(), w.deferred.end());
-  w.send_buf.resize(nr);
+  for (auto& b : w.send_buf) b.resize(nr);
   w.recv_buf.resize(nr);
   w.work_owned = 0;
   for (std::size_t k = off[me]; k < off[me + 1]; ++k) w.work_owned += work[k];
@@ -925,11 +925,15 @@ void Model::halo_post(const std::vector<std::vector<double>*>& arrays, const dou
   const bool ride = vmax && w.complete;
   const int me = comm_.rank();
   auto t = StageClock::now();
-  comm_.exchange_wait_send();  // the last halo's sends still read send_buf
-  lap(t, times_.halo);         // a wait too: until the neighbours came to receive them
+  // The halo before the last one used the set of send buffers filled now: its sends complete
+  // (a wait too, until the neighbours came to receive them). The last halo's may stay pending.
+  comm_.exchange_wait_send_older();
+  lap(t, times_.halo);
+  w.send_set ^= 1;
+  std::vector<std::vector<double>>& send_buf = w.send_buf[w.send_set];
   for (std::size_t r = 0; r < w.send.size(); ++r) {
     const std::size_t extra = ride && static_cast<int>(r) != me ? 1 : 0;
-    std::vector<double>& sb = w.send_buf[r];
+    std::vector<double>& sb = send_buf[r];
     sb.resize(na * w.send[r].size() + extra);
     std::size_t q = 0;
     for (const std::vector<double>* a : arrays)
@@ -937,7 +941,7 @@ void Model::halo_post(const std::vector<std::vector<double>*>& arrays, const dou
     if (extra) sb[q] = *vmax;
     w.recv_buf[r].resize(na * w.recv[r].size() + extra);
   }
-  comm_.exchange_begin(w.send_buf, w.recv_buf);
+  comm_.exchange_begin(send_buf, w.recv_buf);
 }
 
 void Model::halo_wait(const std::vector<std::vector<double>*>& arrays, double* vmax) {

@@ -207,7 +207,9 @@ class Model {
     std::vector<double> uw, vw, fext_x, fext_y, coriolis, tau_ocean_x, tau_ocean_y;
     std::vector<std::uint8_t> mobile;
     std::vector<std::vector<std::uint32_t>> send, recv;  // halo plan: local indices per rank
-    std::vector<std::vector<double>> send_buf, recv_buf;
+    // two sets of send buffers, used in turn: an exchange's sends may complete one later
+    std::vector<std::vector<double>> send_buf[2], recv_buf;
+    int send_set = 0;
     bool complete = false;  // every rank exchanges ghosts with every other
     // Measured balance (this rank's clocks; decisions use values gathered from every rank).
     double work_owned = 0;      // modelled work of the owned block

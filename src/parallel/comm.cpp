@@ -28,7 +28,10 @@ int checked_int(std::size_t n, const char* what) {
 
 struct Comm::Impl {
   MPI_Comm comm = MPI_COMM_WORLD;
-  mutable std::vector<MPI_Request> recv_pending, send_pending;  // of exchange_begin
+  mutable std::vector<MPI_Request> recv_pending;  // of exchange_begin
+  // the sends of the last two exchange_begin calls, the older first
+  mutable std::vector<MPI_Request> send_pending[2];
+  mutable int send_gens = 0;
 };
 
 namespace {
@@ -230,7 +233,7 @@ void Comm::exchange_begin(const std::vector<std::vector<double>>& send,
   if (send.size() != static_cast<std::size_t>(size_) || recv.size() != send.size())
     throw Error("parallel: exchange needs one send and one receive buffer per rank");
   if (!impl_) return;
-  exchange_wait_send();
+  if (impl_->send_gens == 2) exchange_wait_send_older();
   if (!impl_->recv_pending.empty())
     throw std::logic_error("parallel: exchange_begin before the last exchange's receives");
   for (int r = 0; r < size_; ++r) {
@@ -240,11 +243,12 @@ void Comm::exchange_begin(const std::vector<std::vector<double>>& send,
                     impl_->comm, &impl_->recv_pending.back()),
           "MPI_Irecv");
   }
+  std::vector<MPI_Request>& sends = impl_->send_pending[impl_->send_gens++];
   for (int r = 0; r < size_; ++r) {
     if (r == rank_ || send[r].empty()) continue;
-    impl_->send_pending.emplace_back();
+    sends.emplace_back();
     check(MPI_Isend(send[r].data(), checked_int(send[r].size(), "exchange"), MPI_DOUBLE, r, 71,
-                    impl_->comm, &impl_->send_pending.back()),
+                    impl_->comm, &sends.back()),
           "MPI_Isend");
   }
 }
@@ -262,7 +266,16 @@ void Comm::exchange_wait_recv() const {
 }
 
 void Comm::exchange_wait_send() const {
-  if (impl_) wait_all(impl_->send_pending);
+  if (!impl_) return;
+  for (int g = 0; g < impl_->send_gens; ++g) wait_all(impl_->send_pending[g]);
+  impl_->send_gens = 0;
+}
+
+void Comm::exchange_wait_send_older() const {
+  if (!impl_ || impl_->send_gens < 2) return;
+  wait_all(impl_->send_pending[0]);
+  std::swap(impl_->send_pending[0], impl_->send_pending[1]);
+  impl_->send_gens = 1;
 }
 
 void Comm::alltoallv_bytes(const std::vector<std::vector<char>>& send,
@@ -361,6 +374,7 @@ void Comm::exchange_begin(const std::vector<std::vector<double>>& send,
 }
 void Comm::exchange_wait_recv() const {}
 void Comm::exchange_wait_send() const {}
+void Comm::exchange_wait_send_older() const {}
 
 void Comm::alltoallv_bytes(const std::vector<std::vector<char>>& send,
                            std::vector<std::vector<char>>& recv) const {

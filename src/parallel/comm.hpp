@@ -114,15 +114,19 @@ class Comm {
   void exchange(const std::vector<std::vector<double>>& send,
                 std::vector<std::vector<double>>& recv) const;
   /// The same exchange in parts, so that work can run while the messages travel:
-  /// exchange_begin posts it (first completing the sends of an earlier exchange_begin), and
-  /// exchange_wait_recv returns once every recv[r] is filled. The sends complete at the next
-  /// exchange_begin or exchange_wait_send: until then `send` must stay as it is, and `recv`
-  /// must stay untouched until exchange_wait_recv. Not waiting for the sends at once is what
-  /// spares a rank from waiting until its neighbours come to receive.
+  /// exchange_begin posts it, and exchange_wait_recv returns once every recv[r] is filled
+  /// (`recv` stays untouched until then). The sends may stay pending over one more exchange:
+  /// exchange_begin first completes those of the exchange before the last one, and
+  /// exchange_wait_send_older those of every exchange but the last; exchange_wait_send
+  /// completes all. Until its sends complete, an exchange's `send` must stay as it is (a halo
+  /// alternates two sets of send buffers). A send completes once the neighbour has received
+  /// it; not waiting for that at once, and not until an exchange later, is what spares a rank
+  /// from waiting for a neighbour that runs a little behind.
   void exchange_begin(const std::vector<std::vector<double>>& send,
                       std::vector<std::vector<double>>& recv) const;
   void exchange_wait_recv() const;
   void exchange_wait_send() const;
+  void exchange_wait_send_older() const;
 
   /// Root's v (length and values) on every rank.
   template <class T>

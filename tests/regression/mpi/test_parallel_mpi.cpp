@@ -81,6 +81,37 @@ TEST(Comm, AlltoallvDeliversEachBuffer) {
   }
 }
 
+// A halo as the decomposed dynamics runs it: exchange k fills send set k % 2, and its sends
+// may still be pending while exchange k + 1 is posted and received. Each exchange must deliver
+// its own values (a set reused before its sends completed, or messages matched out of order,
+// would show as another exchange's values).
+TEST(Comm, ExchangesWithSendsPendingOverOneMore) {
+  const Comm c = Comm::world();
+  const int n = c.size();
+  std::vector<std::vector<double>> send[2];
+  for (auto& s : send) s.assign(static_cast<std::size_t>(n), {});
+  std::vector<std::vector<double>> recv(static_cast<std::size_t>(n));
+  auto value = [](int k, int from, int to, std::size_t q) {
+    return 1e6 * k + 1e3 * from + 10.0 * to + static_cast<double>(q);
+  };
+  for (int k = 0; k < 7; ++k) {
+    std::vector<std::vector<double>>& s = send[k % 2];
+    if (k >= 2) c.exchange_wait_send_older();  // exchange k - 2 used this set
+    for (int r = 0; r < n; ++r) {
+      const std::size_t len = r == c.rank() ? 0 : static_cast<std::size_t>(3 + r + k % 3);
+      const std::size_t back = r == c.rank() ? 0 : static_cast<std::size_t>(3 + c.rank() + k % 3);
+      s[r].resize(len);
+      for (std::size_t q = 0; q < len; ++q) s[r][q] = value(k, c.rank(), r, q);
+      recv[r].assign(back, -1.0);
+    }
+    c.exchange_begin(s, recv);
+    c.exchange_wait_recv();
+    for (int r = 0; r < n; ++r)
+      for (std::size_t q = 0; q < recv[r].size(); ++q)
+        ASSERT_EQ(recv[r][q], value(k, r, c.rank(), q)) << "exchange " << k << " from rank " << r;
+  }
+  c.exchange_wait_send();
+}
 TEST(Comm, BroadcastFromRoot) {
   const Comm c = Comm::world();
   std::vector<double> v = c.root() ? std::vector<double>{1.5, -2.0, 3e300} : std::vector<double>{};
