@@ -854,17 +854,14 @@ void HopkinsContact::pack_window(const ElementStore&, const PairList& local_pair
   namespace wp = window_pack;
   wp::put(out, time_);
   // history of the canonical pairs that have one
-  std::vector<std::uint32_t> idx;
-  std::vector<HopkinsContactHistory> h;
-  for (std::size_t k = 0; k < local_pairs.size(); ++k) {
-    const HopkinsContactHistory& v = hist_[k];
-    if (is_plus_zero(v.xi_x) && is_plus_zero(v.xi_y) && is_plus_zero(v.delta_p)) continue;
-    if (!view.canonical(local_pairs.i[k], local_pairs.j[k])) continue;
-    idx.push_back((*view.pair_full)[k]);
-    h.push_back(v);
-  }
-  wp::put_vector(out, idx);
-  wp::put_vector(out, h);
+  wp::put_selected(
+      out, local_pairs.size(),
+      [&](std::size_t k) {
+        const HopkinsContactHistory& v = hist_[k];
+        if (is_plus_zero(v.xi_x) && is_plus_zero(v.xi_y) && is_plus_zero(v.delta_p)) return false;
+        return view.canonical(local_pairs.i[k], local_pairs.j[k]);
+      },
+      [&](std::size_t k) { return (*view.pair_full)[k]; }, [&](std::size_t k) { return hist_[k]; });
   // failure events of the canonical bonds, in the order recorded, and those bonds' spans
   std::vector<BondBreakEvent> ev;
   std::vector<WindowSpan> spans;
@@ -885,7 +882,7 @@ void HopkinsContact::pack_window(const ElementStore&, const PairList& local_pair
 }
 
 void HopkinsContact::unpack_window(const ElementStore&, const PairList& full_pairs,
-                                   const std::vector<std::vector<char>>& packed) {
+                                   const std::vector<std::span<const char>>& packed) {
   namespace wp = window_pack;
   if (hist_.size() != full_pairs.size())
     throw std::logic_error("HopkinsContact::unpack_window: not the model of this pair list");

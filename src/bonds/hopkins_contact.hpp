@@ -85,7 +85,7 @@ class HopkinsContact final : public ContactModel {
   void pack_window(const ElementStore& local_elements, const PairList& local_pairs,
                    const LocalView& view, std::vector<char>& out) const override;
   void unpack_window(const ElementStore& full_elements, const PairList& full_pairs,
-                     const std::vector<std::vector<char>>& packed) override;
+                     const std::vector<std::span<const char>>& packed) override;
   std::vector<std::vector<double>*> deferred_halo_fields(ElementStore& local_elements) override;
   void after_halo(ElementStore& local_elements, const PairList& local_pairs) override;
 

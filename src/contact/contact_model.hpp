@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -70,7 +71,7 @@ class ContactModel {
   /// On the full model: apply what every rank packed (one buffer per rank, rank order), so
   /// that this model holds what the serial run would.
   virtual void unpack_window(const ElementStore& full_elements, const PairList& full_pairs,
-                             const std::vector<std::vector<char>>& packed) {}
+                             const std::vector<std::span<const char>>& packed) {}
   /// On a local copy: per-element arrays of the local store that after_substep changed for
   /// owned elements and that the ghosts need before the next forces (ridged footprints). The
   /// Model sends them with the next sub-step's position halo (one message per neighbouring

@@ -332,28 +332,24 @@ void HookeContact::check_aligned_size(std::size_t n) const {
 void HookeContact::pack_window(const ElementStore&, const PairList& local_pairs,
                                const LocalView& view, std::vector<char>& out) const {
   // (full pair index, xi_x, xi_y) of every canonical pair with a non-zero spring
-  std::vector<std::uint32_t> idx;
-  std::vector<double> xs, ys;
-  for (std::size_t k = 0; k < local_pairs.size(); ++k) {
-    if (!view.canonical(local_pairs.i[k], local_pairs.j[k])) continue;
-    // a -0.0 spring is sent too: the full model must get the same bits
-    if (xi_x_[k] == 0.0 && xi_y_[k] == 0.0 && !std::signbit(xi_x_[k]) && !std::signbit(xi_y_[k]))
-      continue;
-    idx.push_back((*view.pair_full)[k]);
-    xs.push_back(xi_x_[k]);
-    ys.push_back(xi_y_[k]);
-  }
-  window_pack::put_vector(out, idx);
-  window_pack::put_vector(out, xs);
-  window_pack::put_vector(out, ys);
+  window_pack::put_selected(
+      out, local_pairs.size(),
+      [&](std::size_t k) {
+        if (!view.canonical(local_pairs.i[k], local_pairs.j[k])) return false;
+        // a -0.0 spring is sent too: the full model must get the same bits
+        return !(xi_x_[k] == 0.0 && xi_y_[k] == 0.0 && !std::signbit(xi_x_[k]) &&
+                 !std::signbit(xi_y_[k]));
+      },
+      [&](std::size_t k) { return (*view.pair_full)[k]; }, [&](std::size_t k) { return xi_x_[k]; },
+      [&](std::size_t k) { return xi_y_[k]; });
 }
 
 void HookeContact::unpack_window(const ElementStore&, const PairList& full_pairs,
-                                 const std::vector<std::vector<char>>& packed) {
+                                 const std::vector<std::span<const char>>& packed) {
   check_aligned(full_pairs);
   std::fill(xi_x_.begin(), xi_x_.end(), 0.0);
   std::fill(xi_y_.begin(), xi_y_.end(), 0.0);
-  for (const std::vector<char>& b : packed) {
+  for (const std::span<const char> b : packed) {
     window_pack::Reader r(b);
     const auto idx = r.get_vector<std::uint32_t>();
     const auto xs = r.get_vector<double>();

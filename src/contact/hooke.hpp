@@ -134,7 +134,7 @@ class HookeContact : public ContactModel {
   void pack_window(const ElementStore& local_elements, const PairList& local_pairs,
                    const LocalView& view, std::vector<char>& out) const override;
   void unpack_window(const ElementStore& full_elements, const PairList& full_pairs,
-                     const std::vector<std::vector<char>>& packed) override;
+                     const std::vector<std::span<const char>>& packed) override;
   /// The two-pass forces of a window (force_split.hpp).
   bool splits_forces() const override { return true; }
   void add_forces_owned(ElementStore& elements, const PairList& pairs, const ForceSplit& split,

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <span>
 #include <stdexcept>
 #include <type_traits>
 #include <vector>
@@ -46,9 +47,41 @@ void put_vector(std::vector<char>& out, const std::vector<T>& v) {
   if (!v.empty()) std::memcpy(out.data() + at, v.data(), v.size() * sizeof(T));
 }
 
+/// put_vector of several arrays at once, of their entries k < n with keep(k): the vector of
+/// get_0(k), then that of get_1(k), ... Written in place (counted first), so a pack of ~1M
+/// entries needs no scratch arrays.
+template <class Keep, class... Get>
+void put_selected(std::vector<char>& out, std::size_t n, Keep keep, Get... get) {
+  constexpr std::size_t nv = sizeof...(Get);
+  static_assert((std::is_trivially_copyable_v<decltype(get(std::size_t{}))> && ...));
+  const std::size_t size[nv] = {sizeof(decltype(get(std::size_t{})))...};
+  std::size_t m = 0;
+  for (std::size_t k = 0; k < n; ++k) m += keep(k) ? 1 : 0;
+  std::size_t total = 0;
+  for (const std::size_t s : size) total += sizeof(std::size_t) + m * s;
+  const std::size_t at = out.size();
+  out.resize(at + total);
+  char* p[nv];
+  char* q = out.data() + at;
+  for (std::size_t v = 0; v < nv; ++v) {
+    std::memcpy(q, &m, sizeof m);
+    p[v] = q + sizeof m;
+    q = p[v] + m * size[v];
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!keep(k)) continue;
+    std::size_t v = 0;
+    auto write = [&](const auto& x) {
+      std::memcpy(p[v], &x, sizeof x);
+      p[v++] += sizeof x;
+    };
+    (write(get(k)), ...);
+  }
+}
+
 class Reader {
  public:
-  explicit Reader(const std::vector<char>& b) : b_(b) {}
+  explicit Reader(std::span<const char> b) : b_(b) {}
   template <class T>
   T get() {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -73,7 +106,7 @@ class Reader {
   void need(std::size_t n) const {
     if (at_ + n > b_.size()) throw std::logic_error("window_pack: buffer too short");
   }
-  const std::vector<char>& b_;
+  std::span<const char> b_;
   std::size_t at_ = 0;
 };
 

@@ -991,14 +991,20 @@ void Model::close_window() {
   put(w.tau_ocean_y, tau_ocean_y_);
   comm_.allgather_blocks(full, w.offsets);
   // 2. The per-pair and per-bond state each rank is canonical for, into the full model.
-  std::vector<char> mine;
+  // (Buffers kept between windows: at 1M elements they hold tens of MB, and faulting them in
+  // anew took a 2-rank close from ~0.15 s to ~0.4 s.)
+  std::vector<char>& mine = w.pack_buf;
+  mine.clear();
   w.contact->pack_window(w.e, w.pairs, w.view(), mine);
   std::vector<std::size_t> counts;
-  const std::vector<char> all = comm_.allgatherv(mine, &counts);
-  std::vector<std::vector<char>> packed(counts.size());
+  // (with room: the next close's total is a little larger as often as not)
+  const std::size_t guess = mine.size() * static_cast<std::size_t>(comm_.size());
+  if (w.gather_buf.capacity() < guess) w.gather_buf.reserve(guess + guess / 4);
+  comm_.allgatherv_into(mine.data(), mine.size(), w.gather_buf, counts);
+  std::vector<std::span<const char>> packed(counts.size());
   std::size_t at = 0;
   for (std::size_t r = 0; r < counts.size(); ++r) {
-    packed[r].assign(all.begin() + at, all.begin() + at + counts[r]);
+    packed[r] = std::span<const char>(w.gather_buf.data() + at, counts[r]);
     at += counts[r];
   }
   contact_->unpack_window(elements_, neighbors_->pairs(), packed);

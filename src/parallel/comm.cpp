@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <climits>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -199,10 +200,17 @@ void Comm::allgather_blocks(const std::vector<double*>& arrays,
 
 void Comm::allgatherv_bytes(const void* data, std::size_t bytes, std::vector<char>& out,
                             std::vector<std::size_t>& counts) const {
+  out.clear();  // allgatherv_into grows it to the exact total
+  allgatherv_into(data, bytes, out, counts);
+}
+
+std::size_t Comm::allgatherv_into(const void* data, std::size_t bytes, std::vector<char>& buf,
+                                  std::vector<std::size_t>& counts) const {
   if (!impl_) {
-    out.assign(static_cast<const char*>(data), static_cast<const char*>(data) + bytes);
+    if (buf.size() < bytes) buf.resize(bytes);
+    if (bytes) std::memcpy(buf.data(), data, bytes);
     counts.assign(1, bytes);
-    return;
+    return bytes;
   }
   const int nb = checked_int(bytes, "gather");
   std::vector<int> all(size_), displs(size_);
@@ -215,10 +223,11 @@ void Comm::allgatherv_bytes(const void* data, std::size_t bytes, std::vector<cha
     total += counts[r];
   }
   checked_int(total, "gather");
-  out.resize(total);
-  check(MPI_Allgatherv(data, nb, MPI_BYTE, out.data(), all.data(), displs.data(), MPI_BYTE,
+  if (buf.size() < total) buf.resize(total);
+  check(MPI_Allgatherv(data, nb, MPI_BYTE, buf.data(), all.data(), displs.data(), MPI_BYTE,
                        impl_->comm),
         "MPI_Allgatherv");
+  return total;
 }
 
 void Comm::exchange(const std::vector<std::vector<double>>& send,
@@ -360,6 +369,14 @@ void Comm::allgatherv_bytes(const void* data, std::size_t bytes, std::vector<cha
   out.assign(static_cast<const char*>(data), static_cast<const char*>(data) + bytes);
   counts.assign(1, bytes);
   (void)checked_int;
+}
+
+std::size_t Comm::allgatherv_into(const void* data, std::size_t bytes, std::vector<char>& buf,
+                                  std::vector<std::size_t>& counts) const {
+  if (buf.size() < bytes) buf.resize(bytes);
+  if (bytes) std::memcpy(buf.data(), data, bytes);
+  counts.assign(1, bytes);
+  return bytes;
 }
 
 void Comm::exchange(const std::vector<std::vector<double>>& send,

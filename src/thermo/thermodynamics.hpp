@@ -53,7 +53,7 @@ struct ElementForcing {
   std::span<const double> ocean_heat_flux;  // W m-2 (Fioo_q style, ocean -> ice)
   std::span<const double> sensible;         // W m-2, optional
   std::span<const double> latent;           // W m-2, optional
-  std::span<const double> albedo;  // 1, optional: prescribed broadband albedo (empty = scheme)
+  std::span<const double> albedo = {};  // 1, optional: prescribed broadband albedo (empty = scheme)
   // W m-2, optional: bound of the bulk flux (ColumnForcing::ocean_heat_flux_max)
   std::span<const double> ocean_heat_flux_max = {};
 };

@@ -10,6 +10,7 @@
 
 #include "contact/force_split.hpp"
 #include "contact/hooke.hpp"
+#include "contact/window_pack.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
 #include "model/integrator.hpp"
@@ -451,6 +452,40 @@ TEST(HookeContact, WholeStepIsTheSameAtEveryInstructionSet) {
           << isa_name(isa);
     }
   }
+}
+
+// The in-place pack of a window's pair state is byte for byte the put_vector of the selected
+// entries, and reads back with the Reader (a -0.0 keeps its sign).
+TEST(WindowPack, PutSelectedIsPutVectorOfTheSelection) {
+  const std::size_t n = 1001;
+  std::vector<std::uint32_t> id(n);
+  std::vector<double> a(n), b(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    id[k] = static_cast<std::uint32_t>(7 * k + 3);
+    a[k] = k % 5 == 0 ? -0.0 : 0.5 * static_cast<double>(k) - 100.0;
+    b[k] = 1.0 / (1.0 + static_cast<double>(k));
+  }
+  auto keep = [](std::size_t k) { return k % 3 != 1; };
+  std::vector<std::uint32_t> id_s;
+  std::vector<double> a_s, b_s;
+  for (std::size_t k = 0; k < n; ++k)
+    if (keep(k)) id_s.push_back(id[k]), a_s.push_back(a[k]), b_s.push_back(b[k]);
+  std::vector<char> expect{'x'}, got{'x'};  // appended after what is there
+  window_pack::put_vector(expect, id_s);
+  window_pack::put_vector(expect, a_s);
+  window_pack::put_vector(expect, b_s);
+  window_pack::put_selected(
+      got, n, keep, [&](std::size_t k) { return id[k]; }, [&](std::size_t k) { return a[k]; },
+      [&](std::size_t k) { return b[k]; });
+  ASSERT_EQ(got, expect);
+  window_pack::Reader r(std::span<const char>(got).subspan(1));
+  EXPECT_EQ(r.get_vector<std::uint32_t>(), id_s);
+  const auto a_r = r.get_vector<double>();
+  ASSERT_EQ(a_r.size(), a_s.size());
+  for (std::size_t q = 0; q < a_r.size(); ++q)
+    EXPECT_EQ(std::signbit(a_r[q]), std::signbit(a_s[q]));
+  EXPECT_EQ(r.get_vector<double>(), b_s);
+  EXPECT_TRUE(r.done());
 }
 
 }  // namespace
