@@ -51,7 +51,7 @@ mkdir -p "$work"
 mpirun_n() { local n="$1"; shift; mpirun --allow-run-as-root --oversubscribe -np "$n" "$@"; }
 if [ "$lammps" = 1 ] || [[ " $cases " == *" p1 "* ]]; then
   cp "$peer/in.bench" "$peer/in.prep" "$work/"
-  if [ -n "$data" ]; then cp "$data" "$work/data.jammed"; fi
+  if [ -n "$data" ] && ! [ "$data" -ef "$work/data.jammed" ]; then cp "$data" "$work/data.jammed"; fi
   if [ ! -s "$work/data.jammed" ]; then (cd "$work" && lmp -in in.prep -log log.prep -screen none); fi
 fi
 if [[ " $cases " == *" p1 "* ]]; then

@@ -991,15 +991,12 @@ void Model::close_window() {
   put(w.tau_ocean_y, tau_ocean_y_);
   comm_.allgather_blocks(full, w.offsets);
   // 2. The per-pair and per-bond state each rank is canonical for, into the full model.
-  // (Buffers kept between windows: at 1M elements they hold tens of MB, and faulting them in
-  // anew took a 2-rank close from ~0.15 s to ~0.4 s.)
+  // (In buffers kept between windows: at 1M elements they hold tens of MB, and the first
+  // close that fills them, faulting them in, takes ~0.25 s against ~0.1 s later.)
   std::vector<char>& mine = w.pack_buf;
   mine.clear();
   w.contact->pack_window(w.e, w.pairs, w.view(), mine);
   std::vector<std::size_t> counts;
-  // (with room: the next close's total is a little larger as often as not)
-  const std::size_t guess = mine.size() * static_cast<std::size_t>(comm_.size());
-  if (w.gather_buf.capacity() < guess) w.gather_buf.reserve(guess + guess / 4);
   comm_.allgatherv_into(mine.data(), mine.size(), w.gather_buf, counts);
   std::vector<std::span<const char>> packed(counts.size());
   std::size_t at = 0;
