@@ -143,11 +143,14 @@ TEST(StateMpi, MigrationEveryTwoMinutes) {
   // Decomposed dynamics: the window closes every coupling step (2 min here) and at every
   // neighbor rebuild (a tiny skin: a rebuild every few sub-steps), so elements change rank
   // many times; the whole state, every spring, plastic overlap and bond span, is compared with
-  // the serial model after each coupling step, for 3 hours.
-  side_by_side(
-      FLOES_SOURCE_DIR "/configs/default.yaml",
-      {"packing.radius=20 km", "run.coupling_interval=2 min", "dynamics.skin_fraction=0.005"}, 90,
-      40);
+  // the serial model after each coupling step, for 3 hours. Blocks by the cost model: with the
+  // measured balance (timings) the owner changes varied from run to run (39-52 on 2 ranks,
+  // under the bound below in one CI run); by the model they are 50 on 2 ranks and 115 on 4
+  // every time. The other cases keep the measured balance.
+  side_by_side(FLOES_SOURCE_DIR "/configs/default.yaml",
+               {"packing.radius=20 km", "run.coupling_interval=2 min",
+                "dynamics.skin_fraction=0.005", "parallel.balance=model"},
+               90, 40);
 }
 
 TEST(StateMpi, RebalanceMidStep) {
