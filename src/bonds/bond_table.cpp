@@ -235,10 +235,31 @@ void BondTable::sort_by_elements() {
 }
 
 BondTable BondTable::subset(const std::vector<std::uint32_t>& keep,
-                            const std::vector<std::int64_t>& local_of) const {
+                            const std::vector<std::int64_t>& local_of, BondTable* spare) const {
   BondTable t;
   const std::size_t n = keep.size();
   namespace wp = window_pack;
+  if (spare) {
+    wp::recycle(t.id_i, spare->id_i);
+    wp::recycle(t.id_j, spare->id_j);
+    wp::recycle(t.intact, spare->intact);
+    wp::recycle(t.i, spare->i);
+    wp::recycle(t.j, spare->j);
+    for (auto [d, s] : {std::pair{&t.width, &spare->width},
+                        {&t.thickness, &spare->thickness},
+                        {&t.rest_length, &spare->rest_length},
+                        {&t.p1ix, &spare->p1ix},
+                        {&t.p1iy, &spare->p1iy},
+                        {&t.p2ix, &spare->p2ix},
+                        {&t.p2iy, &spare->p2iy},
+                        {&t.p1jx, &spare->p1jx},
+                        {&t.p1jy, &spare->p1jy},
+                        {&t.p2jx, &spare->p2jx},
+                        {&t.p2jy, &spare->p2jy},
+                        {&t.chi1, &spare->chi1},
+                        {&t.chi2, &spare->chi2}})
+      wp::recycle(*d, *s);
+  }
   wp::gather(id_i, keep, t.id_i);
   wp::gather(id_j, keep, t.id_j);
   wp::gather(intact, keep, t.intact);

@@ -105,9 +105,10 @@ class BondTable {
   void compact();
   /// The bonds keep[0], keep[1], ... (ascending indices of this table), in that order, with
   /// element indices mapped to local_of[i] (for a rank's local elements in a parallel window).
-  /// No events; counts zero.
+  /// No events; counts zero. spare: a table no longer needed whose arrays' storage the subset
+  /// takes over (window_pack::recycle), or null.
   BondTable subset(const std::vector<std::uint32_t>& keep,
-                   const std::vector<std::int64_t>& local_of) const;
+                   const std::vector<std::int64_t>& local_of, BondTable* spare = nullptr) const;
   /// The index of the bond between two global ids, or -1.
   std::int64_t find(std::int64_t id_a, std::int64_t id_b) const;
 

@@ -786,29 +786,47 @@ struct WindowSpan {
 };
 }  // namespace
 
-std::unique_ptr<ContactModel> HopkinsContact::localize(const ElementStore& full_e,
-                                                       const PairList& full_pairs,
-                                                       const ElementStore& local_e,
-                                                       const PairList& local_pairs,
-                                                       const LocalView& view) const {
+std::unique_ptr<ContactModel> HopkinsContact::localize(
+    const ElementStore& full_e, const PairList& full_pairs, const ElementStore& local_e,
+    const PairList& local_pairs, const LocalView& view, ContactModel* spare) const {
   if (hist_.size() != full_pairs.size() || bond_version_ != bonds_.version())
     throw std::logic_error("HopkinsContact::localize: on_rebuild was not called for this list");
   auto c = std::make_unique<HopkinsContact>(p_);
   c->isa_ = isa_;
+  auto* s = dynamic_cast<HopkinsContact*>(spare);
+  if (s) {  // the last window's arrays, refilled below
+    namespace wp = window_pack;
+    for (auto [d, o] : {std::pair{&c->kn_, &s->kn_},
+                        {&c->ks_, &s->ks_},
+                        {&c->sig_t_, &s->sig_t_},
+                        {&c->sig_c_, &s->sig_c_},
+                        {&c->cn_, &s->cn_},
+                        {&c->cs_, &s->cs_}})
+      wp::recycle(*d, *o);
+    wp::recycle(c->keys_, s->keys_);
+    wp::recycle(c->hist_, s->hist_);
+    wp::recycle(c->pair_bond_, s->pair_bond_);
+    wp::recycle(c->bond_pair_, s->bond_pair_);
+    wp::recycle(c->free_pairs_, s->free_pairs_);
+    wp::recycle(c->run_break_, s->run_break_);
+    wp::recycle(c->owned_, s->owned_);
+    wp::recycle(c->ghosts_, s->ghosts_);
+    wp::recycle(c->bond_full_, s->bond_full_);
+  }
   const std::vector<std::uint32_t>& pf = *view.pair_full;
   const std::vector<std::uint8_t>& owned = *view.owned;
   const std::vector<std::int64_t>& local_of = *view.local_of;
   // bonds with both elements local and at least one owned, in the full table's order
-  std::vector<std::uint32_t> keep;
-  std::vector<std::int32_t> bond_local(bonds_.size(), -1);
+  std::vector<std::uint32_t>& keep = c->bond_full_;
+  std::vector<std::int32_t>& bond_local = bond_local_scratch_;
+  bond_local.assign(bonds_.size(), -1);
   for (std::size_t b = 0; b < bonds_.size(); ++b) {
     const std::int64_t li = local_of[bonds_.i[b]], lj = local_of[bonds_.j[b]];
     if (li < 0 || lj < 0 || !(owned[li] || owned[lj])) continue;
     bond_local[b] = static_cast<std::int32_t>(keep.size());
     keep.push_back(static_cast<std::uint32_t>(b));
   }
-  c->bonds_ = bonds_.subset(keep, local_of);
-  c->bond_full_ = keep;
+  c->bonds_ = bonds_.subset(keep, local_of, s ? &s->bonds_ : nullptr);
   const std::size_t nb = keep.size();
   for (auto [dst, src] :
        {std::pair{&c->kn_, &kn_}, std::pair{&c->ks_, &ks_}, std::pair{&c->sig_t_, &sig_t_},
@@ -824,7 +842,8 @@ std::unique_ptr<ContactModel> HopkinsContact::localize(const ElementStore& full_
   const std::size_t np = pf.size();
   c->pair_bond_.assign(np, -1);
   c->bond_pair_.assign(nb, -1);
-  std::vector<std::int64_t> pair_local(full_pairs.size(), -1);
+  std::vector<std::int64_t>& pair_local = pair_local_scratch_;
+  pair_local.assign(full_pairs.size(), -1);
   window_pack::gather(keys_, pf, c->keys_);
   window_pack::gather(hist_, pf, c->hist_);
   for (std::size_t k = 0; k < np; ++k) {
@@ -897,8 +916,8 @@ void HopkinsContact::unpack_window(const ElementStore&, const PairList& full_pai
     wp::Reader in(packed[r]);
     const double t = in.get<double>();
     if (r == 0) time_ = t;
-    const auto idx = in.get_vector<std::uint32_t>();
-    const auto h = in.get_vector<HopkinsContactHistory>();
+    const auto idx = in.get_array<std::uint32_t>();
+    const auto h = in.get_array<HopkinsContactHistory>();
     for (std::size_t n = 0; n < idx.size(); ++n) hist_[idx[n]] = h[n];
     const auto ev = in.get_vector<BondBreakEvent>();
     const auto spans = in.get_vector<WindowSpan>();

@@ -80,10 +80,14 @@ class HopkinsContact final : public ContactModel {
   std::unique_ptr<ContactModel> localize(const ElementStore& full_elements,
                                          const PairList& full_pairs,
                                          const ElementStore& local_elements,
-                                         const PairList& local_pairs,
-                                         const LocalView& view) const override;
+                                         const PairList& local_pairs, const LocalView& view,
+                                         ContactModel* spare) const override;
   void pack_window(const ElementStore& local_elements, const PairList& local_pairs,
                    const LocalView& view, std::vector<char>& out) const override;
+  /// A full pair index and the pair's history.
+  std::size_t pack_bytes_per_pair() const override {
+    return sizeof(std::uint32_t) + sizeof(HopkinsContactHistory);
+  }
   void unpack_window(const ElementStore& full_elements, const PairList& full_pairs,
                      const std::vector<std::span<const char>>& packed) override;
   std::vector<std::vector<double>*> deferred_halo_fields(ElementStore& local_elements) override;
@@ -209,6 +213,9 @@ class HopkinsContact final : public ContactModel {
   // scratch
   mutable std::vector<double> cos_, sin_;  // cos, sin of each element's angle (scratch)
   std::vector<double> dA_, dr_;
+  // localize()'s maps from full bonds and pairs to a window's (scratch, kept for the next)
+  mutable std::vector<std::int32_t> bond_local_scratch_;
+  mutable std::vector<std::int64_t> pair_local_scratch_;
   // ridging: one element's footprint shrinks by dA (returns the radius change); the pairs'
   // plastic overlaps take up the radius changes dr_
   static double shrink_footprint(ElementStore& e, std::size_t n, double dA);

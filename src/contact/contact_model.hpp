@@ -57,14 +57,20 @@ class ContactModel {
   /// A copy of this (full) model restricted to a rank's local elements and pairs, with exactly
   /// the per-pair and per-bond state and derived constants this model holds (nothing
   /// recomputed, so the window gives the serial bits). nullptr: the model has no windowed form
-  /// (the Model then keeps every rank on the whole problem).
+  /// (the Model then keeps every rank on the whole problem). spare: the last window's local
+  /// copy, or null; its arrays' storage may be taken over (window_pack::recycle), its state is
+  /// not used.
   virtual std::unique_ptr<ContactModel> localize(const ElementStore& full_elements,
                                                  const PairList& full_pairs,
                                                  const ElementStore& local_elements,
-                                                 const PairList& local_pairs,
-                                                 const LocalView& view) const {
+                                                 const PairList& local_pairs, const LocalView& view,
+                                                 ContactModel* spare) const {
     return nullptr;
   }
+  /// At most how many bytes per pair of the window pack_window writes for the pairs (its
+  /// other entries are small): the Model sizes the close's buffers by it once, in the set-up,
+  /// so that no close faults in fresh pages. 0: no estimate.
+  virtual std::size_t pack_bytes_per_pair() const { return 0; }
   /// On the local copy: append the state this rank is canonical for (view.canonical) to out.
   virtual void pack_window(const ElementStore& local_elements, const PairList& local_pairs,
                            const LocalView& view, std::vector<char>& out) const {}

@@ -307,11 +307,17 @@ void HookeContact::set_isa(Isa isa) {
 std::unique_ptr<ContactModel> HookeContact::localize(const ElementStore&, const PairList&,
                                                      const ElementStore& local_elements,
                                                      const PairList& local_pairs,
-                                                     const LocalView& view) const {
+                                                     const LocalView& view,
+                                                     ContactModel* spare) const {
   check_aligned_size(xi_x_.size());
   auto c = std::make_unique<HookeContact>(params_);
   c->isa_ = isa_;
   c->tracking_ = true;
+  if (auto* s = dynamic_cast<HookeContact*>(spare)) {
+    window_pack::recycle(c->xi_x_, s->xi_x_);
+    window_pack::recycle(c->xi_y_, s->xi_y_);
+    window_pack::recycle(c->m_eff_, s->m_eff_);
+  }
   const std::vector<std::uint32_t>& pf = *view.pair_full;
   window_pack::gather(xi_x_, pf, c->xi_x_);
   window_pack::gather(xi_y_, pf, c->xi_y_);
@@ -351,9 +357,9 @@ void HookeContact::unpack_window(const ElementStore&, const PairList& full_pairs
   std::fill(xi_y_.begin(), xi_y_.end(), 0.0);
   for (const std::span<const char> b : packed) {
     window_pack::Reader r(b);
-    const auto idx = r.get_vector<std::uint32_t>();
-    const auto xs = r.get_vector<double>();
-    const auto ys = r.get_vector<double>();
+    const auto idx = r.get_array<std::uint32_t>();
+    const auto xs = r.get_array<double>();
+    const auto ys = r.get_array<double>();
     for (std::size_t n = 0; n < idx.size(); ++n) {
       xi_x_[idx[n]] = xs[n];
       xi_y_[idx[n]] = ys[n];

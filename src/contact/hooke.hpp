@@ -129,10 +129,14 @@ class HookeContact : public ContactModel {
   std::unique_ptr<ContactModel> localize(const ElementStore& full_elements,
                                          const PairList& full_pairs,
                                          const ElementStore& local_elements,
-                                         const PairList& local_pairs,
-                                         const LocalView& view) const override;
+                                         const PairList& local_pairs, const LocalView& view,
+                                         ContactModel* spare) const override;
   void pack_window(const ElementStore& local_elements, const PairList& local_pairs,
                    const LocalView& view, std::vector<char>& out) const override;
+  /// A full pair index and two springs.
+  std::size_t pack_bytes_per_pair() const override {
+    return sizeof(std::uint32_t) + 2 * sizeof(double);
+  }
   void unpack_window(const ElementStore& full_elements, const PairList& full_pairs,
                      const std::vector<std::span<const char>>& packed) override;
   /// The two-pass forces of a window (force_split.hpp).

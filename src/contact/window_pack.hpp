@@ -30,6 +30,16 @@ void gather(const std::vector<T>& src, const std::vector<std::uint32_t>& idx, st
   }
 }
 
+/// Give dst (empty) the storage of a vector that is no longer needed: its contents are
+/// dropped, its capacity is kept. A window refills the arrays of the last one in pages already
+/// faulted in (faulting in the ~40 MB of springs of a 1M-element window on 2 ranks took
+/// ~0.06 s on the benchmark VM, about as long as 90 sub-steps' halo messages).
+template <class T>
+void recycle(std::vector<T>& dst, std::vector<T>& spare) {
+  dst.swap(spare);
+  dst.clear();
+}
+
 template <class T>
 void put(std::vector<char>& out, const T& v) {
   static_assert(std::is_trivially_copyable_v<T>);
@@ -79,6 +89,23 @@ void put_selected(std::vector<char>& out, std::size_t n, Keep keep, Get... get) 
   }
 }
 
+/// An array inside a packed buffer, read in place (entries may sit at any byte offset).
+template <class T>
+class PackedArray {
+ public:
+  PackedArray(const char* p, std::size_t n) : p_(p), n_(n) {}
+  std::size_t size() const { return n_; }
+  T operator[](std::size_t k) const {
+    T v;
+    std::memcpy(&v, p_ + k * sizeof(T), sizeof(T));
+    return v;
+  }
+
+ private:
+  const char* p_;
+  std::size_t n_;
+};
+
 class Reader {
  public:
   explicit Reader(std::span<const char> b) : b_(b) {}
@@ -99,6 +126,16 @@ class Reader {
     if (n) std::memcpy(v.data(), b_.data() + at_, n * sizeof(T));
     at_ += n * sizeof(T);
     return v;
+  }
+  /// What put_vector wrote, without a copy: valid while the buffer is.
+  template <class T>
+  PackedArray<T> get_array() {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const std::size_t n = get<std::size_t>();
+    need(n * sizeof(T));
+    const PackedArray<T> a(b_.data() + at_, n);
+    at_ += n * sizeof(T);
+    return a;
   }
   bool done() const { return at_ == b_.size(); }
 

@@ -257,6 +257,14 @@ Model::Model(const Config& cfg, Comm comm) : comm_(std::move(comm)), grid_(Grid:
       // there). The state is unchanged: the window copies it and gives it back.
       open_window();
       close_window();
+      // The close's buffers, sized for a pack of every pair (the set-up's springs are all
+      // zero, so this close packed next to nothing) and written once: the first close in the
+      // run then fills pages already there, not ~40 MB of fresh ones at 1M elements
+      // (measured 0.10 s for the gather buffer alone on 2 ranks).
+      const std::size_t per_pair = contact_->pack_bytes_per_pair(), headroom = 1 << 20;
+      win_.pack_buf.resize(per_pair * win_.pairs.size() + headroom);
+      win_.gather_buf.resize(per_pair * neighbors_->pairs().size() + comm_.size() * headroom);
+      win_.pack_buf.clear();
     }
   }
   remap_and_export();  // weights and gridded state of the initial elements
@@ -866,7 +874,8 @@ void Model::open_window() {
   w.split = contact_->splits_forces();
   w.owned_forces_done = false;
   if (w.split) w.force_split = split_pairs(pl, w.pair_full, w.owned);
-  w.contact = contact_->localize(elements_, fp, w.e, w.pairs, w.view());
+  w.contact = contact_->localize(elements_, fp, w.e, w.pairs, w.view(), w.spare.get());
+  w.spare.reset();
   if (!w.contact) throw std::logic_error("Model: the contact model has no decomposed form");
   w.deferred = w.contact->deferred_halo_fields(w.e);
   if (w.split && !w.deferred.empty())
@@ -1005,7 +1014,7 @@ void Model::close_window() {
     at += counts[r];
   }
   contact_->unpack_window(elements_, neighbors_->pairs(), packed);
-  w.contact.reset();
+  w.spare = std::move(w.contact);  // its arrays' storage serves the next window
   last_close_seconds_ = std::chrono::duration<double>(StageClock::now() - t_close).count();
   // 3. Measured balance: each rank's busy seconds per unit of modelled work in this window
   // corrects the work of the elements it owned, for the next blocks. The decision uses the

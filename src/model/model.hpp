@@ -197,6 +197,7 @@ class Model {
     std::vector<std::uint8_t> owned;
     std::size_t own_lo = 0, own_hi = 0;  // owned elements in the local order
     std::unique_ptr<ContactModel> contact;
+    std::unique_ptr<ContactModel> spare;  // the last window's, for its arrays' storage
     // Two-pass forces (force_split.hpp, when the contact model splits_forces()): the pairs
     // were reordered by split_pairs; owned_forces_done: this sub-step's owned pass has run.
     bool split = false, owned_forces_done = false;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <numeric>
@@ -486,6 +487,45 @@ TEST(WindowPack, PutSelectedIsPutVectorOfTheSelection) {
     EXPECT_EQ(std::signbit(a_r[q]), std::signbit(a_s[q]));
   EXPECT_EQ(r.get_vector<double>(), b_s);
   EXPECT_TRUE(r.done());
+}
+
+// Unpacking reads the arrays in place: the same bits as get_vector, also where an array
+// starts at an odd byte offset (here 1 + 8 + 4 * 668 bytes in); a short buffer throws.
+TEST(WindowPack, GetArrayReadsWhatPutVectorWroteInPlace) {
+  std::vector<std::uint32_t> id;
+  std::vector<double> a;
+  for (std::uint32_t k = 0; k < 668; ++k) {
+    id.push_back(3 * k + 1);
+    a.push_back(k % 7 == 0 ? -0.0 : std::ldexp(1.0 + k, -static_cast<int>(k % 50)));
+  }
+  std::vector<char> buf{'x'};
+  window_pack::put_vector(buf, id);
+  window_pack::put_vector(buf, a);
+  window_pack::Reader r(std::span<const char>(buf).subspan(1));
+  const auto ids = r.get_array<std::uint32_t>();
+  const auto as = r.get_array<double>();
+  EXPECT_TRUE(r.done());
+  ASSERT_EQ(ids.size(), id.size());
+  ASSERT_EQ(as.size(), a.size());
+  for (std::size_t k = 0; k < id.size(); ++k) {
+    EXPECT_EQ(ids[k], id[k]);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(as[k]), std::bit_cast<std::uint64_t>(a[k]));
+  }
+  window_pack::Reader shortened(std::span<const char>(buf).subspan(1, buf.size() - 2));
+  (void)shortened.get_array<std::uint32_t>();
+  EXPECT_THROW((void)shortened.get_array<double>(), std::logic_error);
+}
+
+// A window takes over the last one's arrays: no contents, the storage kept.
+TEST(WindowPack, RecycleKeepsTheStorageNotTheContents) {
+  std::vector<double> spare(1000, 2.5), fresh;
+  const double* storage = spare.data();
+  window_pack::recycle(fresh, spare);
+  EXPECT_TRUE(fresh.empty());
+  EXPECT_GE(fresh.capacity(), 1000u);
+  fresh.push_back(1.0);
+  EXPECT_EQ(fresh.data(), storage);
+  EXPECT_EQ(fresh[0], 1.0);
 }
 
 }  // namespace
