@@ -899,16 +899,21 @@ bool Model::rebalance_pays(int substeps_left) {
   const double busy = busy_seconds();
   // Busy time since the window opened: the longer the window, the less the host's jitter
   // weighs against a real imbalance.
-  const std::vector<double> mine = {busy - w.busy_open, w.open_seconds + last_close_seconds_};
+  const std::vector<double> mine = {busy - w.busy_open, w.open_seconds, last_close_seconds_};
   const std::vector<double> t = comm_.allgatherv(mine);  // the same values on every rank
-  double mx = 0, mn = t.empty() ? 0 : t[0], sum = 0, reopen = 0;
+  double mx = 0, mn = t.empty() ? 0 : t[0], sum = 0, open = 0;
+  double close = t.size() > 2 ? t[2] : 0;
   int slowest = 0;
-  for (std::size_t r = 0; r + 1 < t.size(); r += 2) {
-    if (t[r] > mx) mx = t[r], slowest = static_cast<int>(r / 2);
+  for (std::size_t r = 0; r + 2 < t.size(); r += 3) {
+    if (t[r] > mx) mx = t[r], slowest = static_cast<int>(r / 3);
     mn = std::min(mn, t[r]);
     sum += t[r];
-    reopen = std::max(reopen, t[r + 1]);
+    open = std::max(open, t[r + 1]);
+    // A close starts with a collective: the ranks that came early wait there for the last
+    // one, and would have waited as long at the next halo. The last one's time is the cost.
+    close = std::min(close, t[r + 2]);
   }
+  const double reopen = open + close;
   if (mn < kMinBusySeconds) return rebalance_always_;
   const double mean = sum / comm_.size();
   // What the slowest rank's lead costs the others over the rest of the step, against
