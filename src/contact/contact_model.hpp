@@ -69,7 +69,8 @@ class ContactModel {
   }
   /// At most how many bytes per pair of the window pack_window writes for the pairs (its
   /// other entries are small): the Model sizes the close's buffers by it once, in the set-up,
-  /// so that no close faults in fresh pages. 0: no estimate.
+  /// so that no close faults in fresh pages. 0: no estimate (e.g. when few pairs carry state
+  /// and the buffers would mostly go unused).
   virtual std::size_t pack_bytes_per_pair() const { return 0; }
   /// On the local copy: append the state this rank is canonical for (view.canonical) to out.
   virtual void pack_window(const ElementStore& local_elements, const PairList& local_pairs,

@@ -33,7 +33,7 @@ void gather(const std::vector<T>& src, const std::vector<std::uint32_t>& idx, st
 /// Give dst (empty) the storage of a vector that is no longer needed: its contents are
 /// dropped, its capacity is kept. A window refills the arrays of the last one in pages already
 /// faulted in (faulting in the ~40 MB of springs of a 1M-element window on 2 ranks took
-/// ~0.06 s on the benchmark VM, about as long as 90 sub-steps' halo messages).
+/// ~0.06 s on the benchmark VM, as long as two of its sub-steps).
 template <class T>
 void recycle(std::vector<T>& dst, std::vector<T>& spare) {
   dst.swap(spare);

@@ -259,12 +259,14 @@ Model::Model(const Config& cfg, Comm comm) : comm_(std::move(comm)), grid_(Grid:
       close_window();
       // The close's buffers, sized for a pack of every pair (the set-up's springs are all
       // zero, so this close packed next to nothing) and written once: the first close in the
-      // run then fills pages already there, not ~40 MB of fresh ones at 1M elements
-      // (measured 0.10 s for the gather buffer alone on 2 ranks).
-      const std::size_t per_pair = contact_->pack_bytes_per_pair(), headroom = 1 << 20;
-      win_.pack_buf.resize(per_pair * win_.pairs.size() + headroom);
-      win_.gather_buf.resize(per_pair * neighbors_->pairs().size() + comm_.size() * headroom);
-      win_.pack_buf.clear();
+      // run then fills pages already there, not ~40 MB of fresh ones at 1M elements with
+      // hooke (measured 0.10 s for the gather buffer alone on 2 ranks).
+      if (const std::size_t per_pair = contact_->pack_bytes_per_pair(); per_pair > 0) {
+        const std::size_t headroom = 1 << 20;
+        win_.pack_buf.resize(per_pair * win_.pairs.size() + headroom);
+        win_.gather_buf.resize(per_pair * neighbors_->pairs().size() + comm_.size() * headroom);
+        win_.pack_buf.clear();
+      }
     }
   }
   remap_and_export();  // weights and gridded state of the initial elements
