@@ -86,8 +86,8 @@ class HopkinsContact final : public ContactModel {
                    const LocalView& view, std::vector<char>& out) const override;
   // pack_bytes_per_pair: none given. Only pairs in contact (or with a plastic overlap) carry
   // a history, and in a bonded sheet most listed pairs are bonded ones without: sizing the
-  // buffers for every pair (32 bytes each) would hold ~0.1 GB per rank at 1M elements that
-  // the packs never use.
+  // buffers for every pair (32 bytes each) would hold ~0.14 GB per rank at 1M elements (3.0M
+  // pairs on 2 ranks) that the packs never use.
   void unpack_window(const ElementStore& full_elements, const PairList& full_pairs,
                      const std::vector<std::span<const char>>& packed) override;
   std::vector<std::vector<double>*> deferred_halo_fields(ElementStore& local_elements) override;
