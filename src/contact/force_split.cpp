@@ -65,8 +65,9 @@ ForceSplit split_pairs(PairList& p, std::vector<std::uint32_t>& pair_full,
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t q = pos[k];
     if (!has_late(q)) continue;
-    s.late_pair.push_back(q);
-    s.late_source.push_back(source[q]);
+    const std::uint32_t i = p.i[q], j = p.j[q];
+    s.late_terms.push_back(
+        {i, j, source[q], static_cast<std::uint32_t>(s.late[i] | s.late[j] << 1)});
   }
   return s;
 }

@@ -30,11 +30,16 @@ struct ForceSplit {
   std::vector<std::uint8_t> late;  // per local element: 1 = its forces are added in the ghost pass
   std::size_t kept = 0;            // owned pass pairs with a late end (results kept, in order)
   std::size_t ghost_pairs = 0;     // pairs in the two ghost ranges
-  // The pairs with a late end, in the old list order: new pair index, and where the ghost pass
-  // finds its result (>= 0: slot among the kept results; < 0: -1 - index among the ghost pairs,
-  // counted over the two ghost ranges in order).
-  std::vector<std::uint32_t> late_pair;
-  std::vector<std::int32_t> late_source;
+  // The pairs with a late end, in the old list order: their elements, which of them are late
+  // (bit 0: i, bit 1: j), and where the ghost pass finds the pair's result (>= 0: slot among
+  // the kept results; < 0: -1 - index among the ghost pairs, counted over the two ghost ranges
+  // in order). One sequential array: the sums read nothing else but the results and forces.
+  struct LateTerm {
+    std::uint32_t i, j;
+    std::int32_t source;
+    std::uint32_t ends;
+  };
+  std::vector<LateTerm> late_terms;
 };
 
 /// Reorders `pairs` and `pair_full` (local pair -> full index, permuted alike) into the four

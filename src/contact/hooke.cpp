@@ -274,22 +274,18 @@ void HookeContact::add_forces_ghost(ElementStore& e, const PairList& pairs, cons
   double* __restrict fx = e.fx.data();
   double* __restrict fy = e.fy.data();
   double* __restrict tq = e.torque.data();
-  const std::uint8_t* late = split.late.data();
-  for (std::size_t m = 0; m < split.late_pair.size(); ++m) {
-    const std::uint32_t q = split.late_pair[m];
-    const std::int32_t src = split.late_source[m];
-    const PairForce& r = src >= 0 ? kept_[static_cast<std::size_t>(src)]
-                                  : ghost_[static_cast<std::size_t>(-1 - src)];
-    const std::uint32_t i = pairs.i[q], j = pairs.j[q];
-    if (late[i]) {
-      fx[i] += r.fx;
-      fy[i] += r.fy;
-      tq[i] += r.ti;
+  for (const ForceSplit::LateTerm& t : split.late_terms) {
+    const PairForce& r = t.source >= 0 ? kept_[static_cast<std::size_t>(t.source)]
+                                       : ghost_[static_cast<std::size_t>(-1 - t.source)];
+    if (t.ends & 1u) {
+      fx[t.i] += r.fx;
+      fy[t.i] += r.fy;
+      tq[t.i] += r.ti;
     }
-    if (late[j]) {
-      fx[j] -= r.fx;
-      fy[j] -= r.fy;
-      tq[j] += r.tj;
+    if (t.ends & 2u) {
+      fx[t.j] -= r.fx;
+      fy[t.j] -= r.fy;
+      tq[t.j] += r.tj;
     }
   }
 }
