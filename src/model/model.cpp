@@ -1007,8 +1007,8 @@ void Model::close_window() {
   put(w.tau_ocean_y, tau_ocean_y_);
   comm_.allgather_blocks(full, w.offsets);
   // 2. The per-pair and per-bond state each rank is canonical for, into the full model.
-  // (In buffers kept between windows: at 1M elements they hold tens of MB, and the first
-  // close that fills them, faulting them in, takes ~0.25 s against ~0.1 s later.)
+  // (In buffers kept between windows and sized in the set-up: at 1M elements they hold tens
+  // of MB, and filling fresh pages took 0.1 s of a close.)
   std::vector<char>& mine = w.pack_buf;
   mine.clear();
   w.contact->pack_window(w.e, w.pairs, w.view(), mine);

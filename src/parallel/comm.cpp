@@ -23,6 +23,14 @@ int checked_int(std::size_t n, const char* what) {
   }
   return static_cast<int>(n);
 }
+
+// allgatherv_into on one process: its own bytes.
+void gather_own_bytes(const void* data, std::size_t bytes, std::vector<char>& buf,
+                      std::vector<std::size_t>& counts) {
+  if (buf.size() < bytes) buf.resize(bytes);
+  if (bytes) std::memcpy(buf.data(), data, bytes);
+  counts.assign(1, bytes);
+}
 }  // namespace
 
 #ifdef FLOES_HAVE_MPI
@@ -198,20 +206,9 @@ void Comm::allgather_blocks(const std::vector<double*>& arrays,
   }
 }
 
-void Comm::allgatherv_bytes(const void* data, std::size_t bytes, std::vector<char>& out,
-                            std::vector<std::size_t>& counts) const {
-  out.clear();  // allgatherv_into grows it to the exact total
-  allgatherv_into(data, bytes, out, counts);
-}
-
-std::size_t Comm::allgatherv_into(const void* data, std::size_t bytes, std::vector<char>& buf,
-                                  std::vector<std::size_t>& counts) const {
-  if (!impl_) {
-    if (buf.size() < bytes) buf.resize(bytes);
-    if (bytes) std::memcpy(buf.data(), data, bytes);
-    counts.assign(1, bytes);
-    return bytes;
-  }
+void Comm::allgatherv_into(const void* data, std::size_t bytes, std::vector<char>& buf,
+                           std::vector<std::size_t>& counts) const {
+  if (!impl_) return gather_own_bytes(data, bytes, buf, counts);
   const int nb = checked_int(bytes, "gather");
   std::vector<int> all(size_), displs(size_);
   check(MPI_Allgather(&nb, 1, MPI_INT, all.data(), 1, MPI_INT, impl_->comm), "MPI_Allgather");
@@ -227,7 +224,6 @@ std::size_t Comm::allgatherv_into(const void* data, std::size_t bytes, std::vect
   check(MPI_Allgatherv(data, nb, MPI_BYTE, buf.data(), all.data(), displs.data(), MPI_BYTE,
                        impl_->comm),
         "MPI_Allgatherv");
-  return total;
 }
 
 void Comm::exchange(const std::vector<std::vector<double>>& send,
@@ -364,19 +360,10 @@ void Comm::sum(std::int64_t*, std::size_t) const {}
 void Comm::allgather_blocks(double*, const std::vector<std::size_t>&) const {}
 void Comm::allgather_blocks(const std::vector<double*>&, const std::vector<std::size_t>&) const {}
 
-void Comm::allgatherv_bytes(const void* data, std::size_t bytes, std::vector<char>& out,
-                            std::vector<std::size_t>& counts) const {
-  out.assign(static_cast<const char*>(data), static_cast<const char*>(data) + bytes);
-  counts.assign(1, bytes);
+void Comm::allgatherv_into(const void* data, std::size_t bytes, std::vector<char>& buf,
+                           std::vector<std::size_t>& counts) const {
+  gather_own_bytes(data, bytes, buf, counts);
   (void)checked_int;
-}
-
-std::size_t Comm::allgatherv_into(const void* data, std::size_t bytes, std::vector<char>& buf,
-                                  std::vector<std::size_t>& counts) const {
-  if (buf.size() < bytes) buf.resize(bytes);
-  if (bytes) std::memcpy(buf.data(), data, bytes);
-  counts.assign(1, bytes);
-  return bytes;
 }
 
 void Comm::exchange(const std::vector<std::vector<double>>& send,
@@ -402,6 +389,12 @@ void Comm::alltoallv_bytes(const std::vector<std::vector<char>>& send,
 void Comm::broadcast_bytes(std::vector<char>&, int) const {}
 
 #endif
+
+void Comm::allgatherv_bytes(const void* data, std::size_t bytes, std::vector<char>& out,
+                            std::vector<std::size_t>& counts) const {
+  out.clear();  // allgatherv_into grows it to the exact total
+  allgatherv_into(data, bytes, out, counts);
+}
 
 void Comm::broadcast(std::string& s, int from) const {
   std::vector<char> b(s.begin(), s.end());

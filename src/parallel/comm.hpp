@@ -129,10 +129,10 @@ class Comm {
   void exchange_wait_send_older() const;
 
   /// Every rank's bytes, concatenated in rank order into the front of buf (which grows when
-  /// it must and never shrinks: a buffer kept between calls is not faulted in again);
-  /// returns the total, with counts[r] = rank r's bytes.
-  std::size_t allgatherv_into(const void* data, std::size_t bytes, std::vector<char>& buf,
-                              std::vector<std::size_t>& counts) const;
+  /// it must and never shrinks: a buffer kept between calls is not faulted in again), with
+  /// counts[r] = rank r's bytes.
+  void allgatherv_into(const void* data, std::size_t bytes, std::vector<char>& buf,
+                       std::vector<std::size_t>& counts) const;
 
   /// Root's v (length and values) on every rank.
   template <class T>
