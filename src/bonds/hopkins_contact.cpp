@@ -415,12 +415,17 @@ BondBlockFn block_at(Isa isa) {
 }
 }  // namespace
 
+std::size_t HopkinsContact::block_of(std::size_t b) const {
+  if (b < split_at_) return b / kBondBlock;
+  return (split_at_ + kBondBlock - 1) / kBondBlock + (b - split_at_) / kBondBlock;
+}
+
 void HopkinsContact::refresh_block_flags() {
-  const std::size_t nb = bonds_.size(), nblk = (nb + kBondBlock - 1) / kBondBlock;
+  const std::size_t nb = bonds_.size(), nblk = nb ? block_of(nb - 1) + 1 : 0;
   block_full_.assign(nblk, 1);
   for (std::size_t b = 0; b < nb; ++b)
     if (!bonds_.intact[b] || bonds_.chi1[b] != 0.0 || bonds_.chi2[b] != 1.0)
-      block_full_[b / kBondBlock] = 0;
+      block_full_[block_of(b)] = 0;
   if (inherit_ratios_) {  // a window's subset runs the kernel the full table chose
     ratios_ok_ = inherited_ok_;
     for (int q = 0; q < 3; ++q) ratios_[q] = inherited_[q];
@@ -447,9 +452,10 @@ bool HopkinsContact::check_ratios(double r[3]) const {
   return ok;
 }
 
-void HopkinsContact::bond_pass(ElementStore& e, const Domain& domain) {
+template <HopkinsContact::Pass P>
+void HopkinsContact::bond_pass(ElementStore& e, const Domain& domain, std::size_t begin,
+                               std::size_t end) {
   if (!flags_valid_ || flags_version_ != bonds_.version()) refresh_block_flags();
-  const std::size_t nb = bonds_.size();
   const std::uint32_t* __restrict bi = bonds_.i.data();
   const std::uint32_t* __restrict bj = bonds_.j.data();
   const double* __restrict X = e.x.data();
@@ -470,10 +476,15 @@ void HopkinsContact::bond_pass(ElementStore& e, const Domain& domain) {
                     block_full_r = block_at<true, true>(isa_),
                     block_span_r = block_at<false, true>(isa_);
   const std::uint8_t* brk = run_break_.empty() ? nullptr : run_break_.data();
-  std::uint32_t run_i = nb ? bi[0] : 0;  // element i of the current run of bonds
+  std::uint32_t run_i = begin < end ? bi[begin] : 0;  // element i of the current run of bonds
   double run_fx = 0, run_fy = 0, run_t = 0;
-  for (std::size_t b0 = 0; b0 < nb; b0 += kBondBlock) {
-    const std::size_t n = std::min(kBondBlock, nb - b0);
+  // kept results: kOwned the bonds of border_bonds_ (in order), kStore every bond of the range
+  BondForce* kept = P == Pass::kStore ? bond_res_.data() + border_bonds_.size() : bond_res_.data();
+  std::size_t next_kept = 0;
+  constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+  std::size_t next_border = P == Pass::kOwned && !border_bonds_.empty() ? border_bonds_[0] : kNone;
+  for (std::size_t b0 = begin; b0 < end; b0 += kBondBlock) {
+    const std::size_t n = std::min(kBondBlock, end - b0);
     // 1. gather the element values of the block's bonds (indexed loads only here)
     auto gather = [&](auto wrap) {
       for (std::size_t k = 0; k < n; ++k) {
@@ -506,7 +517,7 @@ void HopkinsContact::bond_pass(ElementStore& e, const Domain& domain) {
                         bonds_.chi2.data() + b0, bonds_.width.data() + b0, kn_.data() + b0,
                         ks_.data() + b0,         sig_t_.data() + b0,       sig_c_.data() + b0,
                         cn_.data() + b0,         cs_.data() + b0};
-    const bool full = block_full_[b0 / kBondBlock] != 0;
+    const bool full = block_full_[block_of(b0)] != 0;
     const BondRatios rt{ratios_[0], ratios_[1], ratios_[2]};
     (ratios_ok_ ? (full ? block_full_r : block_span_r) : (full ? block_full : block_span))(
         n, in, g, tan_phi_, rt, o);
@@ -517,26 +528,47 @@ void HopkinsContact::bond_pass(ElementStore& e, const Domain& domain) {
     // still holds, so the runs depend on the table alone; a window's subset of the table also
     // ends a run where the full table has bonds in between (run_break_), and so adds to
     // every owned element in the serial order.
+    // A kept result of a bond that holds no force (broken) is zero: the border sums then add
+    // +0.0, which leaves them unchanged (they start at +0.0 and so are never -0.0).
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t b = b0 + k;
       const std::uint32_t i = bi[b], j = bj[b];
-      if (i != run_i || (brk && brk[b])) {
-        fx[run_i] += run_fx;
-        fy[run_i] += run_fy;
-        tq[run_i] += run_t;
-        run_i = i;
-        run_fx = run_fy = run_t = 0.0;
+      BondForce* out = nullptr;
+      if constexpr (P == Pass::kStore) {
+        out = kept + (b - begin);
+      } else if constexpr (P == Pass::kOwned) {
+        if (b == next_border) {
+          out = kept + next_kept++;
+          next_border = next_kept < border_bonds_.size() ? border_bonds_[next_kept] : kNone;
+        }
       }
-      if (!full && !bonds_.intact[b]) continue;
+      if constexpr (P != Pass::kStore) {
+        if (i != run_i || (brk && brk[b])) {
+          fx[run_i] += run_fx;
+          fy[run_i] += run_fy;
+          tq[run_i] += run_t;
+          run_i = i;
+          run_fx = run_fy = run_t = 0.0;
+        }
+      }
+      if (!full && !bonds_.intact[b]) {
+        if (out) *out = BondForce{};
+        continue;
+      }
       double Fx = o.fx[k], Fy = o.fy[k], Ti = o.ti[k], Tj = o.tj[k];
       if (p_.failure && o.ok[k] == 0.0) {
         BondForce F;
-        if (!bond_scalar(e, domain, b, F)) continue;
+        if (!bond_scalar(e, domain, b, F)) {
+          if (out) *out = BondForce{};
+          continue;
+        }
         Fx = F.fx;
         Fy = F.fy;
         Ti = F.ti;
         Tj = F.tj;
       }
+      if (out) *out = BondForce{Fx, Fy, Ti, Tj};
+      if constexpr (P == Pass::kStore) continue;
       run_fx += Fx;
       run_fy += Fy;
       run_t += Ti;
@@ -545,7 +577,7 @@ void HopkinsContact::bond_pass(ElementStore& e, const Domain& domain) {
       tq[j] += Tj;
     }
   }
-  if (nb) {
+  if (P != Pass::kStore && begin < end) {
     fx[run_i] += run_fx;
     fy[run_i] += run_fy;
     tq[run_i] += run_t;
@@ -580,13 +612,17 @@ bool HopkinsContact::bond_scalar(const ElementStore& e, const Domain& domain, st
       ev.full = r.broken;
       bonds_.record(ev);
       if (window_) event_bond_.push_back(static_cast<std::uint32_t>(b));
-      block_full_[b / kBondBlock] = 0;  // the span moved: the block leaves the fast path
+      block_full_[block_of(b)] = 0;  // the span moved: the block leaves the fast path
       if (r.broken) {
         bonds_.intact[b] = 0;
         bonds_.chi1[b] = bonds_.chi2[b] = c;
         // the pair is an unbonded contact from now on
-        if (b < bond_pair_.size() && bond_pair_[b] >= 0)
-          free_pairs_.push_back(static_cast<std::uint32_t>(bond_pair_[b]));
+        if (b < bond_pair_.size() && bond_pair_[b] >= 0) {
+          const auto pk = static_cast<std::uint32_t>(bond_pair_[b]);
+          free_pairs_.push_back(pk);
+          if (window_ && pair_ghost_[pk]) free_ghost_.push_back(pk);
+          if (window_ && pair_slot_[pk] >= 0) free_border_.push_back(pk);
+        }
         return false;
       }
       chi1 = bonds_.chi1[b] = r.chi1;
@@ -619,19 +655,37 @@ bool HopkinsContact::bond_scalar(const ElementStore& e, const Domain& domain, st
 
 void HopkinsContact::add_forces(ElementStore& e, const PairList& pairs, const Domain& domain,
                                 double dt) {
+  if (window_) {  // a window's copy keeps its bonds in the two passes' order
+    add_forces_owned(e, pairs, ForceSplit{}, domain, dt);
+    add_forces_ghost(e, pairs, ForceSplit{}, domain, dt);
+    return;
+  }
   if (bond_version_ != bonds_.version() || hist_.size() != pairs.size()) on_rebuild(e, pairs);
   update_trig(e);
   // ---- bonds: blocks of the bond table (bond order = element order, see bond_table.hpp). A
   // branch-free pass computes every bond's elastic and damping force from its current span and
   // flags the bonds whose span ends break a criterion; those are redone by the scalar path
   // (failure, then force); each block is scattered in bond order.
-  bond_pass(e, domain);
+  bond_pass<Pass::kAll>(e, domain, 0, bonds_.size());
+  // ---- unbonded contacts over the pair list; bonded pairs are skipped
+  contact_pass<Pass::kAll>(e, pairs, free_pairs_, dt);
+}
+
+template <HopkinsContact::Pass P>
+void HopkinsContact::contact_pass(ElementStore& e, const PairList& pairs,
+                                  const std::vector<std::uint32_t>& list, double dt) {
   double* fx = e.fx.data();
   double* fy = e.fy.data();
   double* tq = e.torque.data();
-  // ---- unbonded contacts over the pair list; bonded pairs are skipped
   const bool shifts = pairs.has_shifts();
-  for (const std::uint32_t k : free_pairs_) {
+  for (const std::uint32_t k : list) {
+    BondForce* out = nullptr;  // the kept result (zero when the pair adds nothing)
+    if constexpr (P == Pass::kOwned) {
+      if (pair_ghost_[k]) continue;
+      if (pair_slot_[k] >= 0) out = &pair_res_[static_cast<std::size_t>(pair_slot_[k])];
+    } else if constexpr (P == Pass::kStore) {
+      out = &pair_res_[static_cast<std::size_t>(pair_slot_[k])];
+    }
     const std::uint32_t i = pairs.i[k], j = pairs.j[k];
     double dx = e.x[j] - e.x[i], dy = e.y[j] - e.y[i];
     if (shifts) {
@@ -643,10 +697,14 @@ void HopkinsContact::add_forces(ElementStore& e, const PairList& pairs, const Do
     HopkinsContactHistory& h = hist_[k];
     if (d2 >= rs * rs) {
       h = HopkinsContactHistory{};
+      if (out) *out = BondForce{};
       continue;
     }
     const bool fi = e.is_fixed(i), fj = e.is_fixed(j);
-    if (fi && fj) continue;
+    if (fi && fj) {
+      if (out) *out = BondForce{};
+      continue;
+    }
     const double d = std::sqrt(d2);
     ContactKinematics kin;
     kin.nx = dx / d;
@@ -662,12 +720,94 @@ void HopkinsContact::add_forces(ElementStore& e, const PairList& pairs, const Do
                          : fj ? e.mass[i]
                               : e.mass[i] * e.mass[j] / (e.mass[i] + e.mass[j]);
     const ContactForce F = hopkins_contact_force(cp_, g, kin, ri, rj, m_red, dt, h);
+    if (out) *out = BondForce{F.fx, F.fy, F.ti, F.tj};
+    if constexpr (P == Pass::kStore) continue;
     fx[i] += F.fx;
     fy[i] += F.fy;
     fx[j] -= F.fx;
     fy[j] -= F.fy;
     tq[i] += F.ti;
     tq[j] += F.tj;
+  }
+}
+
+void HopkinsContact::update_trig_range(const ElementStore& e, std::size_t lo,
+                                       std::size_t hi) const {
+  cos_.resize(e.size());
+  sin_.resize(e.size());
+  if (hi > lo)
+    sincos_block_at(isa_, hi - lo, e.theta.data() + lo, sin_.data() + lo, cos_.data() + lo);
+}
+
+void HopkinsContact::add_forces_owned(ElementStore& e, const PairList& pairs, const ForceSplit&,
+                                      const Domain& domain, double dt) {
+  if (!window_ || hist_.size() != pairs.size() || bond_version_ != bonds_.version() ||
+      pair_ghost_.size() != pairs.size() || border_.size() != e.size())
+    throw std::logic_error("HopkinsContact::add_forces_owned: not the window copy of this list");
+  update_trig_range(e, own_lo_, own_hi_);
+  free_mark_ = free_pairs_.size();
+  border_mark_ = free_border_.size();
+  bond_pass<Pass::kOwned>(e, domain, 0, split_at_);
+  contact_pass<Pass::kOwned>(e, pairs, free_pairs_, dt);
+}
+
+void HopkinsContact::add_forces_ghost(ElementStore& e, const PairList& pairs, const ForceSplit&,
+                                      const Domain& domain, double dt) {
+  if (!window_ || hist_.size() != pairs.size() || border_.size() != e.size())
+    throw std::logic_error("HopkinsContact::add_forces_ghost: not the window copy of this list");
+  update_trig_range(e, 0, own_lo_);
+  update_trig_range(e, own_hi_, e.size());
+  bond_pass<Pass::kStore>(e, domain, split_at_, bonds_.size());
+  // The serial run appends the pairs of the bonds that break in a sub-step in bond order; the
+  // owned pass's came first here.
+  auto bond_order = [&](std::vector<std::uint32_t>& v, std::size_t from) {
+    if (v.size() < from + 2) return;
+    std::sort(v.begin() + static_cast<std::ptrdiff_t>(from), v.end(),
+              [&](std::uint32_t a, std::uint32_t b) {
+                return bond_full_[static_cast<std::size_t>(pair_bond_[a])] <
+                       bond_full_[static_cast<std::size_t>(pair_bond_[b])];
+              });
+  };
+  bond_order(free_pairs_, free_mark_);
+  bond_order(free_border_, border_mark_);
+  contact_pass<Pass::kStore>(e, pairs, free_ghost_, dt);
+  // The border elements' sums, from +0.0, in the serial order: bonds, then contacts.
+  double* __restrict fx = e.fx.data();
+  double* __restrict fy = e.fy.data();
+  double* __restrict tq = e.torque.data();
+  for (const std::uint32_t n : border_list_) fx[n] = fy[n] = tq[n] = 0.0;
+  double rx = 0, ry = 0, rt = 0;
+  for (const BondTerm& t : bond_terms_) {
+    const BondForce& F = bond_res_[t.slot];
+    if (t.kind & kTermJ) {
+      fx[t.n] -= F.fx;
+      fy[t.n] -= F.fy;
+      tq[t.n] += F.tj;
+      continue;
+    }
+    if (t.kind & kTermFirst) rx = ry = rt = 0.0;
+    rx += F.fx;
+    ry += F.fy;
+    rt += F.ti;
+    if (t.kind & kTermLast) {
+      fx[t.n] += rx;
+      fy[t.n] += ry;
+      tq[t.n] += rt;
+    }
+  }
+  for (const std::uint32_t k : free_border_) {
+    const BondForce& F = pair_res_[static_cast<std::size_t>(pair_slot_[k])];
+    const std::uint32_t i = pairs.i[k], j = pairs.j[k];
+    if (border_[i]) {
+      fx[i] += F.fx;
+      fy[i] += F.fy;
+      tq[i] += F.ti;
+    }
+    if (border_[j]) {
+      fx[j] -= F.fx;
+      fy[j] -= F.fy;
+      tq[j] += F.tj;
+    }
   }
 }
 
@@ -717,6 +857,9 @@ void HopkinsContact::after_substep(ElementStore& e, const PairList& pairs, const
       dr_[n] = shrink_footprint(e, n, dA_[n]);
       e.derive_mass(n);
     }
+    // The pairs between owned elements now: the next owned pass reads them before the halo.
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+      if (!pair_ghost_[k]) adjust_plastic_overlap(pairs, k);
     ridged_here_ = true;
     return;
   }
@@ -742,13 +885,15 @@ double HopkinsContact::shrink_footprint(ElementStore& e, std::size_t n, double d
   return dr;
 }
 
+void HopkinsContact::adjust_plastic_overlap(const PairList& pairs, std::size_t k) {
+  // the radii took up part of the plastic overlap: keep the pair's elastic overlap unchanged
+  HopkinsContactHistory& h = hist_[k];
+  if (h.delta_p <= 0) return;
+  h.delta_p = std::max(0.0, h.delta_p - dr_[pairs.i[k]] - dr_[pairs.j[k]]);
+}
+
 void HopkinsContact::adjust_plastic_overlaps(const PairList& pairs) {
-  // the radii took up part of the plastic overlap: keep each pair's elastic overlap unchanged
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    HopkinsContactHistory& h = hist_[k];
-    if (h.delta_p <= 0) continue;
-    h.delta_p = std::max(0.0, h.delta_p - dr_[pairs.i[k]] - dr_[pairs.j[k]]);
-  }
+  for (std::size_t k = 0; k < pairs.size(); ++k) adjust_plastic_overlap(pairs, k);
 }
 
 std::vector<std::vector<double>*> HopkinsContact::deferred_halo_fields(ElementStore& e) {
@@ -767,7 +912,8 @@ void HopkinsContact::after_halo(ElementStore& e, const PairList& pairs) {
     ghost_ridged = ghost_ridged || dr_[n] != 0;
   }
   if (!ridged_here_ && !ghost_ridged) return;
-  adjust_plastic_overlaps(pairs);
+  // the pairs with a ghost (after_substep adjusted those between owned elements)
+  for (const std::uint32_t k : ghost_pairs_) adjust_plastic_overlap(pairs, k);
   std::fill(dr_.begin(), dr_.end(), 0.0);  // sent as zero until the next ridging
   ridged_here_ = false;
 }
@@ -812,20 +958,35 @@ std::unique_ptr<ContactModel> HopkinsContact::localize(
     wp::recycle(c->owned_, s->owned_);
     wp::recycle(c->ghosts_, s->ghosts_);
     wp::recycle(c->bond_full_, s->bond_full_);
+    wp::recycle(c->border_, s->border_);
+    wp::recycle(c->pair_slot_, s->pair_slot_);
+    wp::recycle(c->pair_ghost_, s->pair_ghost_);
+    wp::recycle(c->ghost_pairs_, s->ghost_pairs_);
+    wp::recycle(c->free_ghost_, s->free_ghost_);
+    wp::recycle(c->free_border_, s->free_border_);
+    wp::recycle(c->border_list_, s->border_list_);
+    wp::recycle(c->border_bonds_, s->border_bonds_);
+    wp::recycle(c->bond_terms_, s->bond_terms_);
+    wp::recycle(c->bond_res_, s->bond_res_);
+    wp::recycle(c->pair_res_, s->pair_res_);
   }
   const std::vector<std::uint32_t>& pf = *view.pair_full;
   const std::vector<std::uint8_t>& owned = *view.owned;
   const std::vector<std::int64_t>& local_of = *view.local_of;
-  // bonds with both elements local and at least one owned, in the full table's order
+  // bonds with both elements local and at least one owned: those with both owned, then those
+  // with a ghost (the two passes), each in the full table's order
   std::vector<std::uint32_t>& keep = c->bond_full_;
-  std::vector<std::int32_t>& bond_local = bond_local_scratch_;
-  bond_local.assign(bonds_.size(), -1);
+  std::vector<std::uint32_t> ghost_bonds;
   for (std::size_t b = 0; b < bonds_.size(); ++b) {
     const std::int64_t li = local_of[bonds_.i[b]], lj = local_of[bonds_.j[b]];
     if (li < 0 || lj < 0 || !(owned[li] || owned[lj])) continue;
-    bond_local[b] = static_cast<std::int32_t>(keep.size());
-    keep.push_back(static_cast<std::uint32_t>(b));
+    (owned[li] && owned[lj] ? keep : ghost_bonds).push_back(static_cast<std::uint32_t>(b));
   }
+  c->split_at_ = keep.size();
+  keep.insert(keep.end(), ghost_bonds.begin(), ghost_bonds.end());
+  std::vector<std::int32_t>& bond_local = bond_local_scratch_;
+  bond_local.assign(bonds_.size(), -1);
+  for (std::size_t b = 0; b < keep.size(); ++b) bond_local[keep[b]] = static_cast<std::int32_t>(b);
   c->bonds_ = bonds_.subset(keep, local_of, s ? &s->bonds_ : nullptr);
   const std::size_t nb = keep.size();
   for (auto [dst, src] :
@@ -863,9 +1024,89 @@ std::unique_ptr<ContactModel> HopkinsContact::localize(
   c->owned_ = owned;
   for (std::size_t n = 0; n < owned.size(); ++n)
     if (!owned[n]) c->ghosts_.push_back(static_cast<std::uint32_t>(n));
-  (void)local_e;
-  (void)local_pairs;
+  if (local_e.size() != owned.size() || local_pairs.size() != np)
+    throw std::logic_error("HopkinsContact::localize: the local view does not match");
+  c->build_split(local_pairs);
   return c;
+}
+
+void HopkinsContact::build_split(const PairList& lp) {
+  const std::size_t nl = owned_.size(), np = lp.size(), nb = bonds_.size();
+  own_lo_ = nl;
+  own_hi_ = 0;
+  for (std::size_t n = 0; n < nl; ++n)
+    if (owned_[n]) own_lo_ = std::min(own_lo_, n), own_hi_ = n + 1;
+  if (own_hi_ < own_lo_) own_lo_ = own_hi_ = 0;
+  for (std::size_t n = own_lo_; n < own_hi_; ++n)
+    if (!owned_[n]) throw std::logic_error("HopkinsContact: the owned elements are not contiguous");
+  // border elements: owned, with a pair or a bond to a ghost
+  border_.assign(nl, 0);
+  pair_ghost_.resize(np);
+  ghost_pairs_.clear();
+  for (std::size_t k = 0; k < np; ++k) {
+    const std::uint32_t i = lp.i[k], j = lp.j[k];
+    pair_ghost_[k] = !owned_[i] || !owned_[j];
+    if (!pair_ghost_[k]) continue;
+    ghost_pairs_.push_back(static_cast<std::uint32_t>(k));
+    border_[owned_[i] ? i : j] = 1;
+  }
+  for (std::size_t b = split_at_; b < nb; ++b)
+    border_[owned_[bonds_.i[b]] ? bonds_.i[b] : bonds_.j[b]] = 1;
+  border_list_.clear();
+  for (std::size_t n = 0; n < nl; ++n)
+    if (border_[n]) border_list_.push_back(static_cast<std::uint32_t>(n));
+  // kept contact results: the pairs with a border end (every pair with a ghost has one)
+  pair_slot_.resize(np);
+  std::int32_t slots = 0;
+  for (std::size_t k = 0; k < np; ++k)
+    pair_slot_[k] = border_[lp.i[k]] || border_[lp.j[k]] ? slots++ : -1;
+  pair_res_.resize(static_cast<std::size_t>(slots));
+  free_ghost_.clear();
+  free_border_.clear();
+  for (const std::uint32_t k : free_pairs_) {
+    if (pair_ghost_[k]) free_ghost_.push_back(k);
+    if (pair_slot_[k] >= 0) free_border_.push_back(k);
+  }
+  // kept bond results: the owned pass's bonds with a border end, then every ghost bond
+  border_bonds_.clear();
+  for (std::size_t b = 0; b < split_at_; ++b)
+    if (border_[bonds_.i[b]] || border_[bonds_.j[b]])
+      border_bonds_.push_back(static_cast<std::uint32_t>(b));
+  const std::size_t nbb = border_bonds_.size();
+  bond_res_.resize(nbb + (nb - split_at_));
+  // The border elements' bond terms in the full table's order (merging the two ranges). In
+  // the serial pass a run of bonds of one element i (consecutive in the full table) is summed
+  // from +0.0 and added at its end; every bond of a border element is one of these.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> seq;  // (local bond, slot)
+  seq.reserve(nbb + (nb - split_at_));
+  std::size_t p = 0, g = split_at_;
+  while (p < nbb || g < nb) {
+    const bool take_p = g >= nb || (p < nbb && bond_full_[border_bonds_[p]] < bond_full_[g]);
+    if (take_p) {
+      seq.emplace_back(border_bonds_[p], static_cast<std::uint32_t>(p));
+      ++p;
+    } else {
+      seq.emplace_back(static_cast<std::uint32_t>(g),
+                       static_cast<std::uint32_t>(nbb + g - split_at_));
+      ++g;
+    }
+  }
+  auto same_run = [&](std::size_t q, std::size_t r) {  // seq[r] follows seq[q] in one run
+    const std::uint32_t a = seq[q].first, b = seq[r].first;
+    return bond_full_[b] == bond_full_[a] + 1 && bonds_.i[a] == bonds_.i[b];
+  };
+  bond_terms_.clear();
+  for (std::size_t q = 0; q < seq.size(); ++q) {
+    const auto [b, slot] = seq[q];
+    const std::uint32_t i = bonds_.i[b], j = bonds_.j[b];
+    if (border_[i]) {
+      std::uint32_t kind = 0;
+      if (q == 0 || !same_run(q - 1, q)) kind |= kTermFirst;
+      if (q + 1 == seq.size() || !same_run(q, q + 1)) kind |= kTermLast;
+      bond_terms_.push_back({i, slot, kind});
+    }
+    if (border_[j]) bond_terms_.push_back({j, slot, kTermJ});
+  }
 }
 
 void HopkinsContact::pack_window(const ElementStore&, const PairList& local_pairs,

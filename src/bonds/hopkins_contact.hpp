@@ -92,6 +92,20 @@ class HopkinsContact final : public ContactModel {
                      const std::vector<std::span<const char>>& packed) override;
   std::vector<std::vector<double>*> deferred_halo_fields(ElementStore& local_elements) override;
   void after_halo(ElementStore& local_elements, const PairList& local_pairs) override;
+  /// Two passes in a window (contact_model.hpp). The local copy orders its bonds with both
+  /// elements owned first; the owned pass runs those and the unbonded contacts between owned
+  /// elements, the ghost pass the bonds and contacts with a ghost. Each *border* element (an
+  /// owned element with a bond or pair to a ghost) gets its sums in the ghost pass, from the
+  /// kept results of both passes, in the serial order (the full table's runs of bonds, then
+  /// the unbonded contacts in list order); every other owned element gets them in the owned
+  /// pass as in add_forces. The owned pass reads no ghost value: the ridged footprints that
+  /// come with the halo enter only pairs with a ghost (after_halo adjusts only those).
+  bool splits_forces() const override { return true; }
+  bool needs_force_split() const override { return false; }
+  void add_forces_owned(ElementStore& local_elements, const PairList& local_pairs,
+                        const ForceSplit& split, const Domain& domain, double dt) override;
+  void add_forces_ghost(ElementStore& local_elements, const PairList& local_pairs,
+                        const ForceSplit& split, const Domain& domain, double dt) override;
 
   /// Initial bonds of a random packing: every pair with gap below bond_gap * min(r_i, r_j),
   /// width 2 min(r_i, r_j). Returns the number created.
@@ -181,9 +195,26 @@ class HopkinsContact final : public ContactModel {
     return bond_world(bonds_, b, e, domain, cos_[bonds_.i[b]], sin_[bonds_.i[b]], cos_[bonds_.j[b]],
                       sin_[bonds_.j[b]]);
   }
-  /// All bonds, block by block: gather, branch-free force, torques and failure flag per bond,
-  /// the scalar path for flagged bonds, scatter into e.fx, e.fy, e.torque in bond order.
-  void bond_pass(ElementStore& e, const Domain& domain);
+  /// kAll: every bond or contact, scattered into e.fx, e.fy, e.torque. In a window's two
+  /// passes: kOwned scatters too and keeps the results of those with a border element; kStore
+  /// (the bonds and contacts with a ghost) only keeps them.
+  enum class Pass { kAll, kOwned, kStore };
+  /// The bonds [begin, end), block by block: gather, branch-free force, torques and failure
+  /// flag per bond, the scalar path for flagged bonds, scatter in bond order.
+  template <Pass P>
+  void bond_pass(ElementStore& e, const Domain& domain, std::size_t begin, std::size_t end);
+  /// The unbonded contacts of `list` (pair indices).
+  template <Pass P>
+  void contact_pass(ElementStore& e, const PairList& pairs, const std::vector<std::uint32_t>& list,
+                    double dt);
+  /// The block of bond b: a window's ghost bonds start a block of their own.
+  std::size_t block_of(std::size_t b) const;
+  /// Local copy: sin, cos of the elements [lo, hi).
+  void update_trig_range(const ElementStore& e, std::size_t lo, std::size_t hi) const;
+  /// The plastic overlap of pair k takes up its elements' radius changes dr_.
+  void adjust_plastic_overlap(const PairList& pairs, std::size_t k);
+  /// Local copy: the split of localize() (bond order, border elements, the replay terms).
+  void build_split(const PairList& local_pairs);
   /// Which blocks of bonds are all intact over their full width (the fast path).
   void refresh_block_flags();
   /// Whether k_s / k_n, sigma_c / sigma_t, c_s / c_n are global constants (to 8 ulp), and
@@ -241,6 +272,28 @@ class HopkinsContact final : public ContactModel {
   bool ridged_here_ = false;              // owned footprints changed since the last after_halo()
   std::vector<std::uint32_t> event_bond_;  // the local bond of each recorded failure event
   std::vector<std::uint32_t> bond_full_;   // local bond -> its index in the full table
+  // Two passes (add_forces_owned / add_forces_ghost): the bonds [0, split_at_) have both
+  // elements owned, the rest a ghost (SIZE_MAX in the full model: one block layout)
+  std::size_t split_at_ = std::numeric_limits<std::size_t>::max();
+  std::size_t own_lo_ = 0, own_hi_ = 0;      // the owned elements, contiguous
+  std::vector<std::uint8_t> border_;         // per local element: 1 = a border element
+  std::vector<std::uint32_t> border_list_;   // the border elements
+  std::vector<std::uint32_t> border_bonds_;  // bonds < split_at_ with a border element (ascending)
+  // One end's term of a bond in the border sums, in the full table's order: kTermJ, or a
+  // bond of a run of element i (kTermFirst starts the run's sum, kTermLast adds it).
+  struct BondTerm {
+    std::uint32_t n, slot, kind;
+  };
+  static constexpr std::uint32_t kTermJ = 1, kTermFirst = 2, kTermLast = 4;
+  std::vector<BondTerm> bond_terms_;
+  std::vector<BondForce> bond_res_;              // kept: border_bonds_, then the ghost bonds
+  std::vector<std::int32_t> pair_slot_;          // per local pair: its kept result, -1: none needed
+  std::vector<std::uint8_t> pair_ghost_;         // per local pair: 1 = a ghost end
+  std::vector<std::uint32_t> ghost_pairs_;       // the pairs with a ghost end
+  std::vector<std::uint32_t> free_ghost_;        // unbonded contacts with a ghost end
+  std::vector<std::uint32_t> free_border_;       // unbonded contacts with a border end, list order
+  std::vector<BondForce> pair_res_;              // kept contact results, by pair_slot_
+  std::size_t free_mark_ = 0, border_mark_ = 0;  // list lengths before this sub-step's breaks
 };
 
 }  // namespace floes

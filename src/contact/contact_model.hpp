@@ -90,16 +90,21 @@ class ContactModel {
   /// on the ghosts' new values (every rank calls it at the same point).
   virtual void after_halo(ElementStore& local_elements, const PairList& local_pairs) {}
   /// On a local copy: whether the window may run the forces in two passes around the
-  /// sub-step's halo message (force_split.hpp). The window then reorders its pairs with
-  /// split_pairs before localize() and calls add_forces_owned (both elements owned; the ghosts
-  /// may not have arrived) and add_forces_ghost (the rest) instead of add_forces: together
-  /// the same bits as add_forces over the list in its old order. Only for models without
-  /// deferred_halo_fields().
+  /// sub-step's halo message (force_split.hpp). The window then calls add_forces_owned (the
+  /// work that needs no ghost; the ghosts' new values may not have arrived) before it waits for
+  /// the halo, and add_forces_ghost (the rest) after after_halo(), instead of add_forces:
+  /// together the same bits as add_forces. A model with deferred_halo_fields() must not read
+  /// them for ghosts in the owned pass, and after_halo() must leave the state that pass read
+  /// alone.
   virtual bool splits_forces() const { return false; }
+  /// Whether the two passes read the ForceSplit of split_pairs: the window then reorders its
+  /// pairs with split_pairs before localize(). false: the model splits its work itself in
+  /// localize() and gets an empty ForceSplit.
+  virtual bool needs_force_split() const { return true; }
   virtual void add_forces_owned(ElementStore& local_elements, const PairList& local_pairs,
-                                const ForceSplit& split, double dt) {}
+                                const ForceSplit& split, const Domain& domain, double dt) {}
   virtual void add_forces_ghost(ElementStore& local_elements, const PairList& local_pairs,
-                                const ForceSplit& split, double dt) {}
+                                const ForceSplit& split, const Domain& domain, double dt) {}
 };
 
 }  // namespace floes

@@ -243,7 +243,7 @@ void HookeContact::add_forces(ElementStore& e, const PairList& pairs, const Doma
 }
 
 void HookeContact::add_forces_owned(ElementStore& e, const PairList& pairs, const ForceSplit& split,
-                                    double dt) {
+                                    const Domain&, double dt) {
   check_aligned(pairs);
   kept_.resize(split.kept);
   Kept k{split.late.data(), kept_.data(), 0};
@@ -258,7 +258,7 @@ void HookeContact::add_forces_owned(ElementStore& e, const PairList& pairs, cons
 }
 
 void HookeContact::add_forces_ghost(ElementStore& e, const PairList& pairs, const ForceSplit& split,
-                                    double dt) {
+                                    const Domain&, double dt) {
   check_aligned(pairs);
   ghost_.resize(split.ghost_pairs);
   Kept k{split.late.data(), ghost_.data(), 0};

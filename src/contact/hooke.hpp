@@ -142,9 +142,9 @@ class HookeContact : public ContactModel {
   /// The two-pass forces of a window (force_split.hpp).
   bool splits_forces() const override { return true; }
   void add_forces_owned(ElementStore& elements, const PairList& pairs, const ForceSplit& split,
-                        double dt) override;
+                        const Domain& domain, double dt) override;
   void add_forces_ghost(ElementStore& elements, const PairList& pairs, const ForceSplit& split,
-                        double dt) override;
+                        const Domain& domain, double dt) override;
   /// One pair's force on i (on j: minus it) and torques, kept between the two passes.
   struct PairForce {
     double fx, fy, ti, tj;

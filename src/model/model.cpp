@@ -562,14 +562,14 @@ void Model::rebuild_neighbors() {
 
 void Model::owned_pair_forces(double dt) {
   win_.e.clear_forces();
-  win_.contact->add_forces_owned(win_.e, win_.pairs, win_.force_split, dt);
+  win_.contact->add_forces_owned(win_.e, win_.pairs, win_.force_split, domain_, dt);
   win_.owned_forces_done = true;
 }
 
 void Model::compute_forces(double dt) {
   if (win_.open && win_.split) {
     if (!win_.owned_forces_done) owned_pair_forces(dt);
-    win_.contact->add_forces_ghost(win_.e, win_.pairs, win_.force_split, dt);
+    win_.contact->add_forces_ghost(win_.e, win_.pairs, win_.force_split, domain_, dt);
     win_.owned_forces_done = false;
     return;
   }
@@ -875,13 +875,12 @@ void Model::open_window() {
   if (fp.shifted_begin >= fp.size()) pl.shifted_begin = pl.size();
   w.split = contact_->splits_forces();
   w.owned_forces_done = false;
-  if (w.split) w.force_split = split_pairs(pl, w.pair_full, w.owned);
+  w.force_split = w.split && contact_->needs_force_split() ? split_pairs(pl, w.pair_full, w.owned)
+                                                           : ForceSplit{};
   w.contact = contact_->localize(elements_, fp, w.e, w.pairs, w.view(), w.spare.get());
   w.spare.reset();
   if (!w.contact) throw std::logic_error("Model: the contact model has no decomposed form");
   w.deferred = w.contact->deferred_halo_fields(w.e);
-  if (w.split && !w.deferred.empty())
-    throw std::logic_error("Model: two-pass forces with deferred halo fields");
   w.halo_fields = {&e.x, &e.y, &e.theta, &e.vx, &e.vy, &e.omega};
   w.halo_fields.insert(w.halo_fields.end(), w.deferred.begin(), w.deferred.end());
   for (auto& b : w.send_buf) b.resize(nr);

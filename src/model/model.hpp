@@ -199,7 +199,8 @@ class Model {
     std::unique_ptr<ContactModel> contact;
     std::unique_ptr<ContactModel> spare;  // the last window's, for its arrays' storage
     // Two-pass forces (force_split.hpp, when the contact model splits_forces()): the pairs
-    // were reordered by split_pairs; owned_forces_done: this sub-step's owned pass has run.
+    // were reordered by split_pairs when the model needs_force_split() (else force_split is
+    // empty); owned_forces_done: this sub-step's owned pass has run.
     bool split = false, owned_forces_done = false;
     ForceSplit force_split;
     // Arrays of e (and of contact) in each sub-step's halo: positions, angles, velocities

@@ -373,8 +373,8 @@ TEST(HookeContact, TwoPassForcesGiveTheOnePassBits) {
     e1.clear_forces();
     c1.add_forces(e1, one, d, 1e-3);
     e2.clear_forces();
-    c2.add_forces_owned(e2, two, split, 1e-3);
-    c2.add_forces_ghost(e2, two, split, 1e-3);
+    c2.add_forces_owned(e2, two, split, d, 1e-3);
+    c2.add_forces_ghost(e2, two, split, d, 1e-3);
     step(e1);
     step(e2);
   }

@@ -1,0 +1,235 @@
+// The two-pass forces of a hopkins window (HopkinsContact::add_forces_owned / add_forces_ghost,
+// the protocol of model.cpp's decomposed sub-step) against the serial add_forces, bit for bit.
+// A bonded plate pushed by wind against its fixed row cracks (partial and full breaks, broken
+// bonds turning into unbonded contacts that ridge). Four "ranks" own contiguous blocks of the
+// elements; each has a local copy (localize) of every element, the owned pass runs before the
+// ghosts' new values arrive, the halo copies the ghosts' fields (positions, velocities and the
+// deferred ridged footprints) from their owners, then after_halo and the ghost pass. After every
+// sub-step each rank's owned elements equal the serial run's (forces, torques, positions,
+// velocities, footprints); at the end the packed windows give the serial contact model back.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "bonds/hopkins_contact.hpp"
+#include "bonds/lattice.hpp"
+
+using namespace floes;
+
+namespace {
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+struct Rank {
+  ElementStore e;
+  PairList pairs;
+  std::vector<std::uint32_t> element_full, pair_full;
+  std::vector<std::uint8_t> owned;
+  std::vector<std::int64_t> local_of;
+  std::unique_ptr<ContactModel> c;
+  std::vector<std::vector<double>*> halo;
+  LocalView view() const { return {&element_full, &pair_full, &owned, &local_of}; }
+};
+
+struct Scene {
+  ElementStore e;
+  Domain domain;
+  PairList pairs;
+  std::vector<double> fwx, fwy;
+};
+
+Scene make_scene(HopkinsContact& c, double tau) {
+  Scene s;
+  const double R = 500.0, area = M_PI * R * R;
+  s.e.set_mass_params(MassParams{900.0, 330.0, 0.05});
+  HexPlateSpec spec;
+  spec.rings = 12;
+  spec.radius = R;
+  spec.bond_thickness = -1.0;
+  HexLattice plate = make_hex_plate(s.e, spec);
+  s.domain = plate.domain;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (double& v : s.e.ice_volume) v = area * (0.8 + 0.4 * u(rng));
+  s.e.update_mass();
+  s.fwx.assign(s.e.size(), 0.0);
+  s.fwy.assign(s.e.size(), 0.0);
+  for (std::size_t k = 0; k < s.e.size(); ++k) {
+    if (s.e.is_fixed(k)) continue;
+    s.fwx[k] = tau * area * 0.447 * (1.0 + 0.3 * u(rng));
+    s.fwy[k] = -tau * area * 0.894 * (1.0 + 0.3 * u(rng));
+  }
+  c.bonds().create_from_edges(s.e, s.domain, plate.edges);
+  s.pairs = bonded_pairs(plate.edges);
+  c.on_rebuild(s.e, s.pairs);
+  return s;
+}
+
+void kick(ElementStore& e, const Scene& s, std::size_t lo, std::size_t hi, double h) {
+  for (std::size_t k = lo; k < hi; ++k) {
+    if (e.is_fixed(k)) continue;
+    e.vx[k] += h * (e.fx[k] + s.fwx[k]) / e.mass[k];
+    e.vy[k] += h * (e.fy[k] + s.fwy[k]) / e.mass[k];
+    e.omega[k] += h * e.torque[k] / e.inertia[k];
+  }
+}
+
+void drift(ElementStore& e, std::size_t lo, std::size_t hi, double dt) {
+  for (std::size_t k = lo; k < hi; ++k) {
+    e.x[k] += dt * e.vx[k];
+    e.y[k] += dt * e.vy[k];
+    e.theta[k] += dt * e.omega[k];
+  }
+}
+
+void check(double sigma_t0, double sigma_c0, double tau) {
+  HopkinsParams p;
+  p.sigma_t0 = sigma_t0;
+  p.sigma_c0 = sigma_c0;
+  HopkinsContact full(p);
+  Scene s = make_scene(full, tau);
+  const double dt = 0.2;
+  const std::size_t ne = s.e.size();
+  ElementStore& e = s.e;
+  e.clear_forces();
+  full.add_forces(e, s.pairs, s.domain, dt);
+  HopkinsContact at_open(p);  // the full model as the window opens
+  at_open.restore(full.state());
+
+  const int nr = 4;
+  std::vector<std::size_t> off(nr + 1);
+  for (int r = 0; r <= nr; ++r) off[r] = ne * r / nr;
+  std::vector<Rank> ranks(nr);
+  for (int r = 0; r < nr; ++r) {
+    Rank& w = ranks[r];
+    w.e = e;  // every element local; those of other blocks are ghosts
+    w.owned.assign(ne, 0);
+    for (std::size_t k = off[r]; k < off[r + 1]; ++k) w.owned[k] = 1;
+    for (std::size_t k = 0; k < ne; ++k) {
+      w.element_full.push_back(static_cast<std::uint32_t>(k));
+      w.local_of.push_back(static_cast<std::int64_t>(k));
+    }
+    for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+      if (!w.owned[s.pairs.i[k]] && !w.owned[s.pairs.j[k]]) continue;
+      w.pairs.i.push_back(s.pairs.i[k]);
+      w.pairs.j.push_back(s.pairs.j[k]);
+      w.pair_full.push_back(static_cast<std::uint32_t>(k));
+    }
+    w.pairs.shifted_begin = w.pairs.size();
+    w.c = full.localize(e, s.pairs, w.e, w.pairs, w.view(), nullptr);
+    ASSERT_TRUE(w.c->splits_forces());
+    ASSERT_FALSE(w.c->needs_force_split());
+    w.halo = {&w.e.x, &w.e.y, &w.e.theta, &w.e.vx, &w.e.vy, &w.e.omega};
+    for (std::vector<double>* f : w.c->deferred_halo_fields(w.e)) w.halo.push_back(f);
+  }
+  auto owner = [&](std::size_t k) {
+    int r = 0;
+    while (k >= off[r + 1]) ++r;
+    return r;
+  };
+  auto halo = [&]() {  // every ghost's halo fields from its owner
+    for (int r = 0; r < nr; ++r)
+      for (std::size_t k = 0; k < ne; ++k) {
+        if (ranks[r].owned[k]) continue;
+        const Rank& from = ranks[owner(k)];
+        for (std::size_t f = 0; f < ranks[r].halo.size(); ++f)
+          (*ranks[r].halo[f])[k] = (*from.halo[f])[k];
+      }
+  };
+  const ForceSplit none;
+  const int steps = 300;
+  for (int it = 0; it < steps; ++it) {
+    // serial
+    kick(e, s, 0, ne, 0.5 * dt);
+    drift(e, 0, ne, dt);
+    e.clear_forces();
+    full.add_forces(e, s.pairs, s.domain, dt);
+    kick(e, s, 0, ne, 0.5 * dt);  // the Model's order: forces, half kick, plastic pass
+    full.after_substep(e, s.pairs, s.domain, dt);
+    // decomposed: the owned pass before the halo, the ghost pass after it
+    for (int r = 0; r < nr; ++r) {
+      Rank& w = ranks[r];
+      kick(w.e, s, off[r], off[r + 1], 0.5 * dt);
+      drift(w.e, off[r], off[r + 1], dt);
+      w.e.clear_forces();
+      w.c->add_forces_owned(w.e, w.pairs, none, s.domain, dt);
+    }
+    halo();
+    for (int r = 0; r < nr; ++r) {
+      Rank& w = ranks[r];
+      w.c->after_halo(w.e, w.pairs);
+      w.c->add_forces_ghost(w.e, w.pairs, none, s.domain, dt);
+      kick(w.e, s, off[r], off[r + 1], 0.5 * dt);
+      w.c->after_substep(w.e, w.pairs, s.domain, dt);
+    }
+    for (int r = 0; r < nr; ++r) {
+      const ElementStore& l = ranks[r].e;
+      for (std::size_t k = off[r]; k < off[r + 1]; ++k) {
+        bool same = true;
+        for (auto m : {&ElementStore::fx, &ElementStore::fy, &ElementStore::torque,
+                       &ElementStore::x, &ElementStore::y, &ElementStore::vx, &ElementStore::vy,
+                       &ElementStore::omega, &ElementStore::theta, &ElementStore::radius,
+                       &ElementStore::ice_area, &ElementStore::mass})
+          same = same && std::memcmp(&(l.*m)[k], &(e.*m)[k], sizeof(double)) == 0;
+        ASSERT_TRUE(same) << "rank " << r << " element " << k << " differs after sub-step " << it;
+      }
+    }
+  }
+  // the scene cracked and ridged, across the blocks' borders too
+  const BondTable& t = full.bonds();
+  std::size_t broken = 0, broken_across = 0;
+  for (std::size_t b = 0; b < t.size(); ++b) {
+    if (t.intact[b]) continue;
+    ++broken;
+    broken_across += owner(t.i[b]) != owner(t.j[b]);
+  }
+  EXPECT_GT(t.counts().partial, 20u);
+  EXPECT_GT(broken, 20u);
+  EXPECT_GT(broken_across, 3u);
+  EXPECT_GT(full.ridged_area(), 0.0);
+  // the windows close (the halo of the last ridged footprints, after_halo), packed and
+  // unpacked they give the serial model
+  halo();
+  for (Rank& w : ranks) w.c->after_halo(w.e, w.pairs);
+  std::vector<std::vector<char>> packs(nr);
+  std::vector<std::span<const char>> spans;
+  for (int r = 0; r < nr; ++r) {
+    ranks[r].c->pack_window(ranks[r].e, ranks[r].pairs, ranks[r].view(), packs[r]);
+    spans.emplace_back(packs[r].data(), packs[r].size());
+  }
+  at_open.unpack_window(e, s.pairs, spans);
+  const HopkinsContact::State a = full.state(), b = at_open.state();
+  EXPECT_TRUE(same_bits(a.bonds.chi1, b.bonds.chi1));
+  EXPECT_TRUE(same_bits(a.bonds.chi2, b.bonds.chi2));
+  EXPECT_TRUE(same_bits(a.bonds.intact, b.bonds.intact));
+  EXPECT_TRUE(same_bits(a.free_pairs, b.free_pairs));
+  ASSERT_EQ(a.hist.size(), b.hist.size());
+  EXPECT_EQ(std::memcmp(a.hist.data(), b.hist.data(), a.hist.size() * sizeof(a.hist[0])), 0);
+  ASSERT_EQ(full.bonds().events().size(), at_open.bonds().events().size());
+  for (std::size_t q = 0; q < full.bonds().events().size(); ++q) {
+    EXPECT_EQ(full.bonds().events()[q].time, at_open.bonds().events()[q].time);
+    EXPECT_EQ(full.bonds().events()[q].id_i, at_open.bonds().events()[q].id_i);
+    EXPECT_EQ(full.bonds().events()[q].id_j, at_open.bonds().events()[q].id_j);
+  }
+  EXPECT_EQ(full.ridged_area(), at_open.ridged_area());
+}
+
+// wind against the fixed row: tensile cracks, the broken bonds' contacts ridge
+TEST(HopkinsWindow, CrackingPlateGivesTheSerialBits) {
+  check(1e5, 4e5, 40.0);
+}
+// crushed: many bonds on both sides of a block border break in one sub-step and touch, so
+// the ghost pass must put the new contacts back into bond order (a border element's sums in
+// the order of the serial run)
+TEST(HopkinsWindow, CrushedPlateGivesTheSerialBits) {
+  check(1e5, 3e4, 1000.0);
+}
+
+}  // namespace
