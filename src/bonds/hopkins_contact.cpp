@@ -530,52 +530,61 @@ void HopkinsContact::bond_pass(ElementStore& e, const Domain& domain, std::size_
     // every owned element in the serial order.
     // A kept result of a bond that holds no force (broken) is zero: the border sums then add
     // +0.0, which leaves them unchanged (they start at +0.0 and so are never -0.0).
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t b = b0 + k;
-      const std::uint32_t i = bi[b], j = bj[b];
-      BondForce* out = nullptr;
-      if constexpr (P == Pass::kStore) {
-        out = kept + (b - begin);
-      } else if constexpr (P == Pass::kOwned) {
-        if (b == next_border) {
-          out = kept + next_kept++;
-          next_border = next_kept < border_bonds_.size() ? border_bonds_[next_kept] : kNone;
+    // kKeep: the block has bonds whose results are kept (every block of kStore; of kOwned,
+    // those with a bond of border_bonds_); the others run the plain scatter.
+    auto scatter = [&](auto keep_tag) __attribute__((always_inline)) {
+      constexpr bool kKeep = decltype(keep_tag)::value;
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t b = b0 + k;
+        const std::uint32_t i = bi[b], j = bj[b];
+        BondForce* out = nullptr;
+        if constexpr (kKeep && P == Pass::kStore) {
+          out = kept + (b - begin);
+        } else if constexpr (kKeep) {
+          if (b == next_border) {
+            out = kept + next_kept++;
+            next_border = next_kept < border_bonds_.size() ? border_bonds_[next_kept] : kNone;
+          }
         }
-      }
-      if constexpr (P != Pass::kStore) {
-        if (i != run_i || (brk && brk[b])) {
-          fx[run_i] += run_fx;
-          fy[run_i] += run_fy;
-          tq[run_i] += run_t;
-          run_i = i;
-          run_fx = run_fy = run_t = 0.0;
+        if constexpr (P != Pass::kStore) {
+          if (i != run_i || (brk && brk[b])) {
+            fx[run_i] += run_fx;
+            fy[run_i] += run_fy;
+            tq[run_i] += run_t;
+            run_i = i;
+            run_fx = run_fy = run_t = 0.0;
+          }
         }
-      }
-      if (!full && !bonds_.intact[b]) {
-        if (out) *out = BondForce{};
-        continue;
-      }
-      double Fx = o.fx[k], Fy = o.fy[k], Ti = o.ti[k], Tj = o.tj[k];
-      if (p_.failure && o.ok[k] == 0.0) {
-        BondForce F;
-        if (!bond_scalar(e, domain, b, F)) {
-          if (out) *out = BondForce{};
+        if (!full && !bonds_.intact[b]) {
+          if (kKeep && out) *out = BondForce{};
           continue;
         }
-        Fx = F.fx;
-        Fy = F.fy;
-        Ti = F.ti;
-        Tj = F.tj;
+        double Fx = o.fx[k], Fy = o.fy[k], Ti = o.ti[k], Tj = o.tj[k];
+        if (p_.failure && o.ok[k] == 0.0) {
+          BondForce F;
+          if (!bond_scalar(e, domain, b, F)) {
+            if (kKeep && out) *out = BondForce{};
+            continue;
+          }
+          Fx = F.fx;
+          Fy = F.fy;
+          Ti = F.ti;
+          Tj = F.tj;
+        }
+        if (kKeep && out) *out = BondForce{Fx, Fy, Ti, Tj};
+        if constexpr (P == Pass::kStore) continue;
+        run_fx += Fx;
+        run_fy += Fy;
+        run_t += Ti;
+        fx[j] -= Fx;
+        fy[j] -= Fy;
+        tq[j] += Tj;
       }
-      if (out) *out = BondForce{Fx, Fy, Ti, Tj};
-      if constexpr (P == Pass::kStore) continue;
-      run_fx += Fx;
-      run_fy += Fy;
-      run_t += Ti;
-      fx[j] -= Fx;
-      fy[j] -= Fy;
-      tq[j] += Tj;
-    }
+    };
+    if (P == Pass::kStore || (P == Pass::kOwned && next_border < b0 + n))
+      scatter(std::true_type{});
+    else
+      scatter(std::false_type{});
   }
   if (P != Pass::kStore && begin < end) {
     fx[run_i] += run_fx;
