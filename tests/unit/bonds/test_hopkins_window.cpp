@@ -1,12 +1,14 @@
 // The two-pass forces of a hopkins window (HopkinsContact::add_forces_owned / add_forces_ghost,
 // the protocol of model.cpp's decomposed sub-step) against the serial add_forces, bit for bit.
 // A bonded plate pushed by wind against its fixed row cracks (partial and full breaks, broken
-// bonds turning into unbonded contacts that ridge). Four "ranks" own contiguous blocks of the
-// elements; each has a local copy (localize) of every element, the owned pass runs before the
-// ghosts' new values arrive, the halo copies the ghosts' fields (positions, velocities and the
-// deferred ridged footprints) from their owners, then after_halo and the ghost pass. After every
-// sub-step each rank's owned elements equal the serial run's (forces, torques, positions,
-// velocities, footprints); at the end the packed windows give the serial contact model back.
+// bonds turning into unbonded contacts that ridge), or is crushed; a doubly periodic sheet
+// cracks under a shearing wind, with bonds and contacts across the periodic edges. Four "ranks" own
+// contiguous blocks of the elements; each has a local copy (localize) of every element, the owned
+// pass runs before the ghosts' new values arrive, the halo copies the ghosts' fields (positions,
+// velocities and the deferred ridged footprints) from their owners, then after_halo and the ghost
+// pass. After every sub-step each rank's owned elements equal the serial run's (forces, torques,
+// positions, velocities, footprints); at the end the packed windows give the serial contact model
+// back.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +19,7 @@
 
 #include "bonds/hopkins_contact.hpp"
 #include "bonds/lattice.hpp"
+#include "neighbors/neighbor_list.hpp"
 
 using namespace floes;
 
@@ -45,7 +48,8 @@ struct Scene {
   std::vector<double> fwx, fwy;
 };
 
-Scene make_scene(HopkinsContact& c, double tau) {
+// DEMSI's hexagonal plate (R = 500 m, the bottom row fixed), wind towards (0.447, -0.894)
+Scene plate_scene(HopkinsContact& c, double tau) {
   Scene s;
   const double R = 500.0, area = M_PI * R * R;
   s.e.set_mass_params(MassParams{900.0, 330.0, 0.05});
@@ -72,6 +76,39 @@ Scene make_scene(HopkinsContact& c, double tau) {
   return s;
 }
 
+// A doubly periodic hexagonal sheet (16 x 16 discs, spacing 500 m) sheared and squeezed by a
+// wind that varies across the period; the pair list has image shifts across both edges.
+Scene periodic_scene(HopkinsContact& c, double tau) {
+  Scene s;
+  HexLatticeSpec spec;
+  spec.nx = 16;
+  spec.ny = 16;
+  spec.spacing = 500.0;
+  spec.periodic_x = spec.periodic_y = true;
+  s.e.set_mass_params(MassParams{900.0, 330.0, 0.05});
+  HexLattice lat = make_hex_lattice(s.e, spec);
+  s.domain = lat.domain;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (double& v : s.e.ice_volume) v *= 0.8 + 0.4 * u(rng);
+  s.e.update_mass();
+  const double lx = s.domain.length_x(), ly = s.domain.length_y();
+  for (std::size_t k = 0; k < s.e.size(); ++k) {
+    const double a = s.e.ice_area[k];
+    s.fwx.push_back(tau * a * std::sin(2 * M_PI * s.e.y[k] / ly));
+    s.fwy.push_back(tau * a * std::sin(2 * M_PI * s.e.y[k] / ly + 0.5) *
+                    (1.0 + 0.3 * std::cos(2 * M_PI * s.e.x[k] / lx)));
+  }
+  NeighborList nl({0.1 * spec.spacing, false});  // no reorder: the edges' indices stay
+  nl.build(s.e, s.domain);
+  s.pairs = nl.pairs();
+  EXPECT_TRUE(s.pairs.has_shifts());
+  EXPECT_LT(s.pairs.shifted_begin, s.pairs.size());
+  c.bonds().create_from_edges(s.e, s.domain, lat.edges);
+  c.on_rebuild(s.e, s.pairs);
+  return s;
+}
+
 void kick(ElementStore& e, const Scene& s, std::size_t lo, std::size_t hi, double h) {
   for (std::size_t k = lo; k < hi; ++k) {
     if (e.is_fixed(k)) continue;
@@ -89,12 +126,12 @@ void drift(ElementStore& e, std::size_t lo, std::size_t hi, double dt) {
   }
 }
 
-void check(double sigma_t0, double sigma_c0, double tau) {
+void check(double sigma_t0, double sigma_c0, double tau, bool periodic) {
   HopkinsParams p;
   p.sigma_t0 = sigma_t0;
   p.sigma_c0 = sigma_c0;
   HopkinsContact full(p);
-  Scene s = make_scene(full, tau);
+  Scene s = periodic ? periodic_scene(full, tau) : plate_scene(full, tau);
   const double dt = 0.2;
   const std::size_t ne = s.e.size();
   ElementStore& e = s.e;
@@ -116,13 +153,19 @@ void check(double sigma_t0, double sigma_c0, double tau) {
       w.element_full.push_back(static_cast<std::uint32_t>(k));
       w.local_of.push_back(static_cast<std::int64_t>(k));
     }
-    for (std::size_t k = 0; k < s.pairs.size(); ++k) {
-      if (!w.owned[s.pairs.i[k]] && !w.owned[s.pairs.j[k]]) continue;
-      w.pairs.i.push_back(s.pairs.i[k]);
-      w.pairs.j.push_back(s.pairs.j[k]);
+    const PairList& fp = s.pairs;
+    for (std::size_t k = 0; k < fp.size(); ++k) {
+      if (k == fp.shifted_begin) w.pairs.shifted_begin = w.pairs.size();
+      if (!w.owned[fp.i[k]] && !w.owned[fp.j[k]]) continue;
+      w.pairs.i.push_back(fp.i[k]);
+      w.pairs.j.push_back(fp.j[k]);
+      if (fp.has_shifts()) {
+        w.pairs.shift_x.push_back(fp.shift_x[k]);
+        w.pairs.shift_y.push_back(fp.shift_y[k]);
+      }
       w.pair_full.push_back(static_cast<std::uint32_t>(k));
     }
-    w.pairs.shifted_begin = w.pairs.size();
+    if (fp.shifted_begin >= fp.size()) w.pairs.shifted_begin = w.pairs.size();
     w.c = full.localize(e, s.pairs, w.e, w.pairs, w.view(), nullptr);
     ASSERT_TRUE(w.c->splits_forces());
     ASSERT_FALSE(w.c->needs_force_split());
@@ -223,13 +266,17 @@ void check(double sigma_t0, double sigma_c0, double tau) {
 
 // wind against the fixed row: tensile cracks, the broken bonds' contacts ridge
 TEST(HopkinsWindow, CrackingPlateGivesTheSerialBits) {
-  check(1e5, 4e5, 40.0);
+  check(1e5, 4e5, 40.0, false);
 }
 // crushed: many bonds on both sides of a block border break in one sub-step and touch, so
 // the ghost pass must put the new contacts back into bond order (a border element's sums in
 // the order of the serial run)
 TEST(HopkinsWindow, CrushedPlateGivesTheSerialBits) {
-  check(1e5, 3e4, 1000.0);
+  check(1e5, 3e4, 1000.0, false);
+}
+// across the periodic edges: bonds by the nearest image, contacts by the pair list's shifts
+TEST(HopkinsWindow, PeriodicShearedSheetGivesTheSerialBits) {
+  check(1e5, 4e5, 100.0, true);
 }
 
 }  // namespace
