@@ -79,6 +79,10 @@ for rep in $(seq 1 "$reps"); do
       rate=$(sed -n 's/.* \([0-9.e+]*\) element-steps\/s.*/\1/p' <<< "$out")
       wall=$(sed -n 's/.*wall time \([0-9.]*\) s.*/\1/p' <<< "$out")
       echo "floes $case np$np rep$rep elements $n wall $wall s element-steps/s $rate load $(cut -d' ' -f1 /proc/loadavg)" | tee -a "$results"
+      # the stages per rank (which rank waited for which), as a comment line
+      if [ "$np" != 1 ]; then
+        { grep 'per rank' <<< "$out" || true; } | sed 's/^/#   /' | tee -a "$results"
+      fi
     done
   done
   if [ "$lammps" = 1 ]; then
