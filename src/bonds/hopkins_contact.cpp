@@ -184,6 +184,8 @@ void HopkinsContact::on_rebuild(const ElementStore& e, const PairList& pairs) {
   pair_bond_.assign(np, -1);
   bond_pair_.assign(bonds_.size(), -1);
   free_pairs_.clear();
+  ridge_inc_.assign(np, 0.0);
+  ridge_valid_ = false;
   // The bonds are in element order (by the lower, then the higher element index): the bonds
   // whose lower element is a are [first[a], first[a + 1]), a few per element.
   const std::size_t nb = bonds_.size();
@@ -678,6 +680,7 @@ void HopkinsContact::add_forces(ElementStore& e, const PairList& pairs, const Do
   bond_pass<Pass::kAll>(e, domain, 0, bonds_.size());
   // ---- unbonded contacts over the pair list; bonded pairs are skipped
   contact_pass<Pass::kAll>(e, pairs, free_pairs_, dt);
+  ridge_valid_ = true;
 }
 
 template <HopkinsContact::Pass P>
@@ -687,6 +690,9 @@ void HopkinsContact::contact_pass(ElementStore& e, const PairList& pairs,
   double* fy = e.fy.data();
   double* tq = e.torque.data();
   const bool shifts = pairs.has_shifts();
+  if (ridge_inc_.size() != pairs.size()) ridge_inc_.assign(pairs.size(), 0.0);
+  double* ridge = ridge_inc_.data();
+  const bool ridging = p_.ridging;
   for (const std::uint32_t k : list) {
     BondForce* out = nullptr;  // the kept result (zero when the pair adds nothing)
     if constexpr (P == Pass::kOwned) {
@@ -706,11 +712,13 @@ void HopkinsContact::contact_pass(ElementStore& e, const PairList& pairs,
     HopkinsContactHistory& h = hist_[k];
     if (d2 >= rs * rs) {
       h = HopkinsContactHistory{};
+      ridge[k] = 0.0;
       if (out) *out = BondForce{};
       continue;
     }
     const bool fi = e.is_fixed(i), fj = e.is_fixed(j);
     if (fi && fj) {
+      ridge[k] = 0.0;
       if (out) *out = BondForce{};
       continue;
     }
@@ -729,6 +737,9 @@ void HopkinsContact::contact_pass(ElementStore& e, const PairList& pairs,
                          : fj ? e.mass[i]
                               : e.mass[i] * e.mass[j] / (e.mass[i] + e.mass[j]);
     const ContactForce F = hopkins_contact_force(cp_, g, kin, ri, rj, m_red, dt, h);
+    // the ridging of after_substep: the same overlap and footprints (the half kick between
+    // changes velocities only), delta_p as the force left it (unchanged)
+    ridge[k] = ridging ? hopkins_ridge_increment(g, kin.delta, h.delta_p) : 0.0;
     if (out) *out = BondForce{F.fx, F.fy, F.ti, F.tj};
     if constexpr (P == Pass::kStore) continue;
     fx[i] += F.fx;
@@ -780,6 +791,7 @@ void HopkinsContact::add_forces_ghost(ElementStore& e, const PairList& pairs, co
   bond_order(free_pairs_, free_mark_);
   bond_order(free_border_, border_mark_);
   contact_pass<Pass::kStore>(e, pairs, free_ghost_, dt);
+  ridge_valid_ = true;  // every unbonded contact was visited by one of the two passes
   // The border elements' sums, from +0.0, in the serial order: bonds, then contacts.
   double* __restrict fx = e.fx.data();
   double* __restrict fy = e.fy.data();
@@ -823,10 +835,16 @@ void HopkinsContact::add_forces_ghost(ElementStore& e, const PairList& pairs, co
 void HopkinsContact::after_substep(ElementStore& e, const PairList& pairs, const Domain& domain,
                                    double dt) {
   time_ += dt;
+  // After this sub-step's contact pass on this model, its increments stand for the pairs
+  // (the same positions, footprints and plastic overlaps: the half kick in between changes
+  // velocities only); else every pair is computed here.
+  const bool known = ridge_valid_ && ridge_inc_.size() == pairs.size();
+  ridge_valid_ = false;
   if (!p_.ridging || hist_.size() != pairs.size()) return;
   const bool shifts = pairs.has_shifts();
   bool any = false;
   for (const std::uint32_t k : free_pairs_) {
+    if (known && ridge_inc_[k] == 0.0) continue;  // (a NaN goes on: the footprint check sees it)
     const std::uint32_t i = pairs.i[k], j = pairs.j[k];
     double dx = e.x[j] - e.x[i], dy = e.y[j] - e.y[i];
     if (shifts) {
@@ -978,6 +996,7 @@ std::unique_ptr<ContactModel> HopkinsContact::localize(
     wp::recycle(c->bond_terms_, s->bond_terms_);
     wp::recycle(c->bond_res_, s->bond_res_);
     wp::recycle(c->pair_res_, s->pair_res_);
+    wp::recycle(c->ridge_inc_, s->ridge_inc_);
   }
   const std::vector<std::uint32_t>& pf = *view.pair_full;
   const std::vector<std::uint8_t>& owned = *view.owned;
@@ -1065,6 +1084,7 @@ void HopkinsContact::build_split(const PairList& lp) {
   for (std::size_t n = 0; n < nl; ++n)
     if (border_[n]) border_list_.push_back(static_cast<std::uint32_t>(n));
   // kept contact results: the pairs with a border end (every pair with a ghost has one)
+  ridge_inc_.assign(np, 0.0);
   pair_slot_.resize(np);
   std::int32_t slots = 0;
   for (std::size_t k = 0; k < np; ++k)
@@ -1197,6 +1217,7 @@ void HopkinsContact::unpack_window(const ElementStore&, const PairList& full_pai
       free_pairs_.push_back(static_cast<std::uint32_t>(bond_pair_[x.bond]));
   }
   flags_valid_ = false;  // spans moved
+  ridge_valid_ = false;  // the windows' contact passes ran on their copies
 }
 
 double HopkinsContact::max_stiffness(const ElementStore& e) const {

@@ -186,6 +186,7 @@ class HopkinsContact final : public ContactModel {
     time_ = s.time;
     ridged_ = s.ridged_area;
     flags_valid_ = false;  // the spans may differ from the cached block flags
+    ridge_valid_ = false;  // no contact pass has seen this state yet
   }
 
  private:
@@ -241,6 +242,12 @@ class HopkinsContact final : public ContactModel {
   std::vector<std::int32_t> pair_bond_;    // bond index of the pair, -1 when not bonded
   std::vector<std::int32_t> bond_pair_;    // pair index of the bond, -1 when not listed
   std::vector<std::uint32_t> free_pairs_;  // pairs without an intact bond (contact loops)
+  // per pair: the plastic overlap's growth that the last contact pass found
+  // (hopkins_ridge_increment of the pair's overlap then; 0 apart or within yield). The ridging
+  // pass that follows applies it and skips the others. ridge_valid_: set by the contact
+  // passes, cleared by after_substep (which otherwise computes every pair itself).
+  std::vector<double> ridge_inc_;
+  bool ridge_valid_ = false;
   // scratch
   mutable std::vector<double> cos_, sin_;  // cos, sin of each element's angle (scratch)
   std::vector<double> dA_, dr_;

@@ -47,6 +47,9 @@ class ContactModel {
   /// stable sub-step dt_stable = C_dt * sqrt(m_red / k) (PHYSICS §2).
   virtual double max_stiffness(const ElementStore& elements) const = 0;
   /// After the position update of a sub-step: plastic processes (ridging) that change state.
+  /// Called after this sub-step's add_forces with the same positions and footprints (the
+  /// half kick in between changes velocities only): a model may reuse what its contact pass
+  /// found.
   virtual void after_substep(ElementStore& elements, const PairList& pairs, const Domain& domain,
                              double dt) {}
 

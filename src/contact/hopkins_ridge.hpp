@@ -93,13 +93,21 @@ inline ContactForce hopkins_contact_force(const HopkinsContactParams& p,
 /// Ridging of one pair after the position update: the elastic overlap beyond the yield
 /// overlap delta_y = P_r / k_e becomes plastic. Returns the ice area lost by the pair,
 /// Delta A = L_c Delta delta_p (m2), and grows h.delta_p by Delta delta_p.
-inline double hopkins_ridge_area_loss(const HopkinsContactGeometry& g, double delta,
-                                      HopkinsContactHistory& h) {
+/// The growth Delta delta_p = (delta - delta_p) - delta_y of the plastic overlap, 0 when the
+/// elastic overlap is within the yield overlap (m).
+inline double hopkins_ridge_increment(const HopkinsContactGeometry& g, double delta,
+                                      double delta_p) {
   if (g.k_e <= 0) return 0.0;
-  const double de = delta - h.delta_p;
+  const double de = delta - delta_p;
   const double dy = g.P_r / g.k_e;
   if (de <= dy) return 0.0;
-  const double inc = de - dy;
+  return de - dy;
+}
+
+inline double hopkins_ridge_area_loss(const HopkinsContactGeometry& g, double delta,
+                                      HopkinsContactHistory& h) {
+  const double inc = hopkins_ridge_increment(g, delta, h.delta_p);
+  if (inc == 0.0) return 0.0;
   h.delta_p += inc;
   return g.L_c * inc;
 }

@@ -279,4 +279,42 @@ TEST(HopkinsWindow, PeriodicShearedSheetGivesTheSerialBits) {
   check(1e5, 4e5, 100.0, true);
 }
 
+// The ridging pass applies the plastic-overlap growth its contact pass found; a model that has
+// not run the contact pass on the current state (here: restored in between) computes every
+// pair itself. Both give the same bits, sub-step after sub-step, on a plate that ridges.
+TEST(HopkinsWindow, RidgingFromTheContactPassGivesTheSameBits) {
+  HopkinsParams p;
+  p.sigma_t0 = 1e5;
+  p.sigma_c0 = 3e4;
+  HopkinsContact a(p), b(p);
+  Scene s = plate_scene(a, 1000.0);
+  b.restore(a.state());
+  ElementStore ea = s.e, eb = s.e;
+  const double dt = 0.2;
+  const std::size_t ne = ea.size();
+  ea.clear_forces();
+  a.add_forces(ea, s.pairs, s.domain, dt);
+  eb.clear_forces();
+  b.add_forces(eb, s.pairs, s.domain, dt);
+  for (int it = 0; it < 200; ++it) {
+    for (auto [e, c] : {std::pair{&ea, &a}, std::pair{&eb, &b}}) {
+      kick(*e, s, 0, ne, 0.5 * dt);
+      drift(*e, 0, ne, dt);
+      e->clear_forces();
+      c->add_forces(*e, s.pairs, s.domain, dt);
+      kick(*e, s, 0, ne, 0.5 * dt);
+      if (c == &b) b.restore(b.state());  // forgets what its contact pass found
+      c->after_substep(*e, s.pairs, s.domain, dt);
+    }
+    ASSERT_TRUE(same_bits(ea.radius, eb.radius)) << "sub-step " << it;
+    ASSERT_TRUE(same_bits(ea.ice_area, eb.ice_area)) << "sub-step " << it;
+    ASSERT_TRUE(same_bits(ea.vx, eb.vx)) << "sub-step " << it;
+    const HopkinsContact::State sa = a.state(), sb = b.state();
+    ASSERT_EQ(std::memcmp(sa.hist.data(), sb.hist.data(), sa.hist.size() * sizeof(sa.hist[0])), 0)
+        << "sub-step " << it;
+  }
+  EXPECT_GT(a.ridged_area(), 0.0);
+  EXPECT_EQ(a.ridged_area(), b.ridged_area());
+}
+
 }  // namespace
