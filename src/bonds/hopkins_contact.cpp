@@ -213,12 +213,7 @@ void HopkinsContact::on_rebuild(const ElementStore& e, const PairList& pairs) {
 }
 
 void HopkinsContact::update_trig(const ElementStore& e) const {
-  // The angles are rotated into the body frames of every bond end each sub-step: one
-  // vectorised sincos per element (about 14 % of the bonded step with the library's scalar one).
-  const std::size_t n = e.size();
-  cos_.resize(n);
-  sin_.resize(n);
-  sincos_block_at(isa_, n, e.theta.data(), sin_.data(), cos_.data());
+  update_trig_range(e, 0, e.size());
 }
 
 void HopkinsContact::set_isa(Isa isa) {
@@ -753,6 +748,8 @@ void HopkinsContact::contact_pass(ElementStore& e, const PairList& pairs,
 
 void HopkinsContact::update_trig_range(const ElementStore& e, std::size_t lo,
                                        std::size_t hi) const {
+  // The angles are rotated into the body frames of every bond end each sub-step: one
+  // vectorised sincos per element (about 14 % of the bonded step with the library's scalar one).
   cos_.resize(e.size());
   sin_.resize(e.size());
   if (hi > lo)

@@ -191,6 +191,7 @@ class HopkinsContact final : public ContactModel {
 
  private:
   void refresh_bond_constants(const ElementStore& e);
+  /// sin, cos of every element's angle (update_trig_range over all of them).
   void update_trig(const ElementStore& e) const;
   BondWorld world(const ElementStore& e, const Domain& domain, std::size_t b) const {
     return bond_world(bonds_, b, e, domain, cos_[bonds_.i[b]], sin_[bonds_.i[b]], cos_[bonds_.j[b]],
@@ -210,7 +211,7 @@ class HopkinsContact final : public ContactModel {
                     double dt);
   /// The block of bond b: a window's ghost bonds start a block of their own.
   std::size_t block_of(std::size_t b) const;
-  /// Local copy: sin, cos of the elements [lo, hi).
+  /// sin, cos of the elements [lo, hi) (a window's passes: the owned ones, then the ghosts).
   void update_trig_range(const ElementStore& e, std::size_t lo, std::size_t hi) const;
   /// The plastic overlap of pair k takes up its elements' radius changes dr_.
   void adjust_plastic_overlap(const PairList& pairs, std::size_t k);

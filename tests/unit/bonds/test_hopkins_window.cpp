@@ -20,6 +20,7 @@
 #include "bonds/hopkins_contact.hpp"
 #include "bonds/lattice.hpp"
 #include "neighbors/neighbor_list.hpp"
+#include "wind_plate.hpp"
 
 using namespace floes;
 
@@ -48,30 +49,12 @@ struct Scene {
   std::vector<double> fwx, fwy;
 };
 
-// DEMSI's hexagonal plate (R = 500 m, the bottom row fixed), wind towards (0.447, -0.894)
+// DEMSI's hexagonal plate (wind_plate.hpp) with its bonds and the bonded pairs as the list
 Scene plate_scene(HopkinsContact& c, double tau) {
-  Scene s;
-  const double R = 500.0, area = M_PI * R * R;
-  s.e.set_mass_params(MassParams{900.0, 330.0, 0.05});
-  HexPlateSpec spec;
-  spec.rings = 12;
-  spec.radius = R;
-  spec.bond_thickness = -1.0;
-  HexLattice plate = make_hex_plate(s.e, spec);
-  s.domain = plate.domain;
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (double& v : s.e.ice_volume) v = area * (0.8 + 0.4 * u(rng));
-  s.e.update_mass();
-  s.fwx.assign(s.e.size(), 0.0);
-  s.fwy.assign(s.e.size(), 0.0);
-  for (std::size_t k = 0; k < s.e.size(); ++k) {
-    if (s.e.is_fixed(k)) continue;
-    s.fwx[k] = tau * area * 0.447 * (1.0 + 0.3 * u(rng));
-    s.fwy[k] = -tau * area * 0.894 * (1.0 + 0.3 * u(rng));
-  }
+  test::Plate plate = test::make_plate(12, tau);
+  Scene s{std::move(plate.e), plate.domain, bonded_pairs(plate.edges), std::move(plate.fwx),
+          std::move(plate.fwy)};
   c.bonds().create_from_edges(s.e, s.domain, plate.edges);
-  s.pairs = bonded_pairs(plate.edges);
   c.on_rebuild(s.e, s.pairs);
   return s;
 }
