@@ -315,11 +315,11 @@ std::int64_t BondTable::find(std::int64_t a, std::int64_t b) const {
 }
 
 void BondTable::record(const BondBreakEvent& ev) {
-  events_.push_back(ev);
   if (!ev.full) {
     ++counts_.partial;
     return;
   }
+  events_.push_back(ev);
   switch (ev.mode) {
     case BondFailureMode::Tension:
       ++counts_.full_tension;

@@ -115,8 +115,10 @@ class BondTable {
   /// Changes whenever bonds are added, removed or reordered (for derived per-bond caches).
   std::uint64_t version() const { return version_; }
 
-  // Failure record
+  // Failure record: full failures are logged (events()) and counted by mode; a partial one
+  // (an end moved, on every sub-step it moves) is only counted.
   void record(const BondBreakEvent& ev);
+  void count_partial(std::uint64_t n = 1) { counts_.partial += n; }
   const std::vector<BondBreakEvent>& events() const { return events_; }
   /// Hand over the events recorded so far (for output) and forget them; counts are kept.
   std::vector<BondBreakEvent> take_events();

@@ -606,18 +606,28 @@ bool HopkinsContact::bond_scalar(const ElementStore& e, const Domain& domain, st
                     std::abs(s1) <= tan_phi_ * (n1 + st) && std::abs(s2) <= tan_phi_ * (n2 + st);
     if (!ok) {
       const BondFailure r = bond_failure(f, BondStrength{st, sc, tan_phi_}, chi1, chi2, p_.chi_eps);
-      // location: the bond point at chi_at, midway between the two faces
       const double c = r.chi_at;
-      BondBreakEvent ev;
-      ev.time = time_;
-      ev.x = e.x[i] + 0.5 * ((w.a1x + c * (w.a2x - w.a1x)) + (w.dx + w.c1x + c * (w.c2x - w.c1x)));
-      ev.y = e.y[i] + 0.5 * ((w.a1y + c * (w.a2y - w.a1y)) + (w.dy + w.c1y + c * (w.c2y - w.c1y)));
-      ev.mode = r.mode;
-      ev.id_i = bonds_.id_i[b];
-      ev.id_j = bonds_.id_j[b];
-      ev.full = r.broken;
-      bonds_.record(ev);
-      if (window_) event_bond_.push_back(static_cast<std::uint32_t>(b));
+      if (r.broken) {  // logged: where (the bond point at chi_at, midway between the faces)
+        BondBreakEvent ev;
+        ev.time = time_;
+        ev.x =
+            e.x[i] + 0.5 * ((w.a1x + c * (w.a2x - w.a1x)) + (w.dx + w.c1x + c * (w.c2x - w.c1x)));
+        ev.y =
+            e.y[i] + 0.5 * ((w.a1y + c * (w.a2y - w.a1y)) + (w.dy + w.c1y + c * (w.c2y - w.c1y)));
+        ev.mode = r.mode;
+        ev.id_i = bonds_.id_i[b];
+        ev.id_j = bonds_.id_j[b];
+        ev.full = true;
+        bonds_.record(ev);
+        if (window_) event_bond_.push_back(static_cast<std::uint32_t>(b));
+      } else {
+        bonds_.count_partial();  // counted, not logged (one on every sub-step an end moves)
+      }
+      if (window_) {  // the span goes back to the full model at the close
+        if (!span_moved_[b])
+          span_moved_[b] = 1, moved_bonds_.push_back(static_cast<std::uint32_t>(b));
+        span_partial_[b] += !r.broken;
+      }
       block_full_[block_of(b)] = 0;  // the span moved: the block leaves the fast path
       if (r.broken) {
         bonds_.intact[b] = 0;
@@ -952,6 +962,7 @@ struct WindowSpan {
   std::int64_t id_i, id_j;
   double chi1, chi2;
   std::uint32_t full_bond;  // the bond's index in the full table
+  std::uint32_t partial;    // its partial failures in the window
   std::uint8_t intact;
 };
 }  // namespace
@@ -994,6 +1005,9 @@ std::unique_ptr<ContactModel> HopkinsContact::localize(
     wp::recycle(c->bond_res_, s->bond_res_);
     wp::recycle(c->pair_res_, s->pair_res_);
     wp::recycle(c->ridge_inc_, s->ridge_inc_);
+    wp::recycle(c->span_moved_, s->span_moved_);
+    wp::recycle(c->span_partial_, s->span_partial_);
+    wp::recycle(c->moved_bonds_, s->moved_bonds_);
   }
   const std::vector<std::uint32_t>& pf = *view.pair_full;
   const std::vector<std::uint8_t>& owned = *view.owned;
@@ -1021,6 +1035,9 @@ std::unique_ptr<ContactModel> HopkinsContact::localize(
   }
   c->bond_version_ = c->bonds_.version();
   c->run_break_.assign(nb, 0);
+  c->span_moved_.assign(nb, 0);
+  c->span_partial_.assign(nb, 0);
+  c->moved_bonds_.clear();
   for (std::size_t b = 1; b < nb; ++b) c->run_break_[b] = keep[b] != keep[b - 1] + 1;
   c->inherit_ratios_ = true;
   c->inherited_ok_ = check_ratios(c->inherited_);
@@ -1148,21 +1165,28 @@ void HopkinsContact::pack_window(const ElementStore&, const PairList& local_pair
         return view.canonical(local_pairs.i[k], local_pairs.j[k]);
       },
       [&](std::size_t k) { return (*view.pair_full)[k]; }, [&](std::size_t k) { return hist_[k]; });
-  // failure events of the canonical bonds, in the order recorded, and those bonds' spans
+  // the full failures of the canonical bonds in the order recorded, with their bonds' indices
+  // in the full table
   std::vector<BondBreakEvent> ev;
-  std::vector<WindowSpan> spans;
+  std::vector<std::uint32_t> ev_bond;
   const std::vector<BondBreakEvent>& all = bonds_.events();
   if (event_bond_.size() != all.size())
     throw std::logic_error("HopkinsContact::pack_window: events recorded outside the window");
   for (std::size_t q = 0; q < all.size(); ++q) {
-    const BondBreakEvent& x = all[q];
     const std::uint32_t b = event_bond_[q];
     if (!view.canonical(bonds_.i[b], bonds_.j[b])) continue;
-    ev.push_back(x);
-    spans.push_back(
-        {x.id_i, x.id_j, bonds_.chi1[b], bonds_.chi2[b], bond_full_[b], bonds_.intact[b]});
+    ev.push_back(all[q]);
+    ev_bond.push_back(bond_full_[b]);
+  }
+  // the spans of the canonical bonds that failed (partly or fully) in the window
+  std::vector<WindowSpan> spans;
+  for (const std::uint32_t b : moved_bonds_) {
+    if (!view.canonical(bonds_.i[b], bonds_.j[b])) continue;
+    spans.push_back({bonds_.id_i[b], bonds_.id_j[b], bonds_.chi1[b], bonds_.chi2[b], bond_full_[b],
+                     span_partial_[b], bonds_.intact[b]});
   }
   wp::put_vector(out, ev);
+  wp::put_vector(out, ev_bond);
   wp::put_vector(out, spans);
   wp::put(out, ridged_);
 }
@@ -1179,6 +1203,7 @@ void HopkinsContact::unpack_window(const ElementStore&, const PairList& full_pai
     std::size_t rank, seq;
   };
   std::vector<Ev> events;
+  std::uint64_t partial = 0;
   for (std::size_t r = 0; r < packed.size(); ++r) {
     wp::Reader in(packed[r]);
     const double t = in.get<double>();
@@ -1187,19 +1212,28 @@ void HopkinsContact::unpack_window(const ElementStore&, const PairList& full_pai
     const auto h = in.get_array<HopkinsContactHistory>();
     for (std::size_t n = 0; n < idx.size(); ++n) hist_[idx[n]] = h[n];
     const auto ev = in.get_vector<BondBreakEvent>();
+    const auto ev_bond = in.get_vector<std::uint32_t>();
     const auto spans = in.get_vector<WindowSpan>();
-    for (std::size_t n = 0; n < ev.size(); ++n) {
-      const std::int64_t b = spans[n].full_bond;
-      if (b >= static_cast<std::int64_t>(bonds_.size()) || bonds_.id_i[b] != spans[n].id_i ||
-          bonds_.id_j[b] != spans[n].id_j)
+    auto check = [&](std::uint32_t b, std::int64_t id_i, std::int64_t id_j) {
+      if (b >= bonds_.size() || bonds_.id_i[b] != id_i || bonds_.id_j[b] != id_j)
         throw std::logic_error("HopkinsContact::unpack_window: not the bond of the event");
-      events.push_back({ev[n], b, r, n});
-      bonds_.chi1[b] = spans[n].chi1;
-      bonds_.chi2[b] = spans[n].chi2;
-      bonds_.intact[b] = spans[n].intact;
+    };
+    for (const WindowSpan& sp : spans) {
+      check(sp.full_bond, sp.id_i, sp.id_j);
+      bonds_.chi1[sp.full_bond] = sp.chi1;
+      bonds_.chi2[sp.full_bond] = sp.chi2;
+      bonds_.intact[sp.full_bond] = sp.intact;
+      partial += sp.partial;
+    }
+    if (ev_bond.size() != ev.size())
+      throw std::logic_error("HopkinsContact::unpack_window: events without their bonds");
+    for (std::size_t n = 0; n < ev.size(); ++n) {
+      check(ev_bond[n], ev[n].id_i, ev[n].id_j);
+      events.push_back({ev[n], ev_bond[n], r, n});
     }
     ridged_.merge(in.get<ExactSum>());  // exact: any order, any split
   }
+  bonds_.count_partial(partial);
   // The serial run records the failures sub-step by sub-step in bond order, and a bond that
   // breaks joins the unbonded contacts at the end of the list.
   std::stable_sort(events.begin(), events.end(), [](const Ev& a, const Ev& b) {
@@ -1209,8 +1243,7 @@ void HopkinsContact::unpack_window(const ElementStore&, const PairList& full_pai
   });
   for (const Ev& x : events) {
     bonds_.record(x.ev);
-    if (x.ev.full && x.bond < static_cast<std::int64_t>(bond_pair_.size()) &&
-        bond_pair_[x.bond] >= 0)
+    if (x.bond < static_cast<std::int64_t>(bond_pair_.size()) && bond_pair_[x.bond] >= 0)
       free_pairs_.push_back(static_cast<std::uint32_t>(bond_pair_[x.bond]));
   }
   flags_valid_ = false;  // spans moved

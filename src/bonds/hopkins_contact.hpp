@@ -278,7 +278,10 @@ class HopkinsContact final : public ContactModel {
   std::vector<std::uint8_t> owned_;       // local element owned by this rank
   std::vector<std::uint32_t> ghosts_;     // the local elements it does not own
   bool ridged_here_ = false;              // owned footprints changed since the last after_halo()
-  std::vector<std::uint32_t> event_bond_;  // the local bond of each recorded failure event
+  std::vector<std::uint32_t> event_bond_;    // the local bond of each logged (full) failure
+  std::vector<std::uint8_t> span_moved_;     // per local bond: 1 = failed in this window
+  std::vector<std::uint32_t> span_partial_;  // per local bond: its partial failures here
+  std::vector<std::uint32_t> moved_bonds_;   // the bonds with span_moved_, in order of failure
   std::vector<std::uint32_t> bond_full_;   // local bond -> its index in the full table
   // Two passes (add_forces_owned / add_forces_ghost): the bonds [0, split_at_) have both
   // elements owned, the rest a ghost (SIZE_MAX in the full model: one block layout)

@@ -244,6 +244,16 @@ void check(double sigma_t0, double sigma_c0, double tau, bool periodic) {
     EXPECT_EQ(full.bonds().events()[q].id_i, at_open.bonds().events()[q].id_i);
     EXPECT_EQ(full.bonds().events()[q].id_j, at_open.bonds().events()[q].id_j);
   }
+  // the counts too: each partial failure once (by the rank canonical for its bond), though the
+  // log holds only the full failures (one entry per bond that broke)
+  const BondBreakCounts& ca = full.bonds().counts();
+  const BondBreakCounts& cb = at_open.bonds().counts();
+  EXPECT_EQ(ca.partial, cb.partial);
+  EXPECT_EQ(ca.full_tension, cb.full_tension);
+  EXPECT_EQ(ca.full_compression, cb.full_compression);
+  EXPECT_EQ(ca.full_shear, cb.full_shear);
+  EXPECT_EQ(full.bonds().events().size(), static_cast<std::size_t>(broken));
+  EXPECT_EQ(at_open.bonds().events().size(), ca.full());
   EXPECT_EQ(full.ridged_area(), at_open.ridged_area());
 }
 
