@@ -410,6 +410,91 @@ BondBlockFn block_at(Isa isa) {
       return &block_baseline<kFullSpan, kRatios>;
   }
 }
+
+constexpr std::size_t kContactBlock = 128;
+// The unbonded contacts of one block: the touching pairs that contact_pass gathered, in list
+// order (i, j the pair's two elements; for a coast element the other one's thickness).
+struct ContactGather {
+  double dx[kContactBlock], dy[kContactBlock];    // x_j - x_i (with the pair's shift), m
+  double d2[kContactBlock], rs[kContactBlock];    // |x_j - x_i|^2, r_i + r_j
+  double ri[kContactBlock], rj[kContactBlock];    // radii, m
+  double dvx[kContactBlock], dvy[kContactBlock];  // v_j - v_i, m s-1
+  double w[kContactBlock];                        // omega_i r_i + omega_j r_j, m s-1
+  double vi[kContactBlock], ai[kContactBlock];    // ice volume and area of i's side, m3, m2
+  double vj[kContactBlock], aj[kContactBlock];    // and of j's side
+  double mi[kContactBlock], mj[kContactBlock];    // masses, kg
+  double m1[kContactBlock];   // the reduced mass when one element is fixed (the other's mass)
+  double one[kContactBlock];  // 1: one element fixed (m1 is the reduced mass), else 0
+  double xi_x[kContactBlock], xi_y[kContactBlock], dp[kContactBlock];  // history
+};
+struct ContactBlockOut {
+  double fx[kContactBlock], fy[kContactBlock], ti[kContactBlock], tj[kContactBlock];
+  double xi_x[kContactBlock], xi_y[kContactBlock], ridge[kContactBlock];
+};
+// The contact mechanics of one block: the kinematics of contact_pass's scalar form, then
+// hopkins_contact_geometry, hopkins_contact_force and hopkins_ridge_increment per pair (the
+// same functions, inlined and vectorised: the same IEEE operations as one pair at a time).
+[[gnu::always_inline]] inline void contact_mechanics(std::size_t n, const HopkinsContactParams& cp,
+                                                     double dt, bool ridging,
+                                                     const ContactGather& g, ContactBlockOut& o) {
+#pragma GCC ivdep
+  for (std::size_t q = 0; q < n; ++q) {
+    const double d = std::sqrt(g.d2[q]);
+    ContactKinematics kin;
+    kin.nx = g.dx[q] / d;
+    kin.ny = g.dy[q] / d;
+    kin.delta = g.rs[q] - d;
+    kin.vn = g.dvx[q] * kin.nx + g.dvy[q] * kin.ny;
+    kin.vt = -g.dvx[q] * kin.ny + g.dvy[q] * kin.nx - g.w[q];
+    const double hi = g.vi[q] / g.ai[q], hj = g.vj[q] / g.aj[q];
+    const double ri = g.ri[q], rj = g.rj[q];
+    const HopkinsContactGeometry geo = hopkins_contact_geometry(cp, ri, rj, hi, hj);
+    const double mi = g.mi[q], mj = g.mj[q];
+    const double m_red = g.one[q] != 0.0 ? g.m1[q] : mi * mj / (mi + mj);
+    HopkinsContactHistory h{g.xi_x[q], g.xi_y[q], g.dp[q]};
+    const ContactForce F = hopkins_contact_force(cp, geo, kin, ri, rj, m_red, dt, h);
+    o.fx[q] = F.fx;
+    o.fy[q] = F.fy;
+    o.ti[q] = F.ti;
+    o.tj[q] = F.tj;
+    o.xi_x[q] = h.xi_x;
+    o.xi_y[q] = h.xi_y;
+    o.ridge[q] = ridging ? hopkins_ridge_increment(geo, kin.delta, h.delta_p) : 0.0;
+  }
+}
+using ContactBlockFn = void (*)(std::size_t, const HopkinsContactParams&, double, bool,
+                                const ContactGather&, ContactBlockOut&);
+void contact_baseline(std::size_t n, const HopkinsContactParams& cp, double dt, bool ridging,
+                      const ContactGather& g, ContactBlockOut& o) {
+  contact_mechanics(n, cp, dt, ridging, g, o);
+}
+FLOES_BOND_AVX2 void contact_avx2(std::size_t n, const HopkinsContactParams& cp, double dt,
+                                  bool ridging, const ContactGather& g, ContactBlockOut& o) {
+  contact_mechanics(n, cp, dt, ridging, g, o);
+}
+FLOES_BOND_AVX512 void contact_avx512(std::size_t n, const HopkinsContactParams& cp, double dt,
+                                      bool ridging, const ContactGather& g, ContactBlockOut& o) {
+  contact_mechanics(n, cp, dt, ridging, g, o);
+}
+// contact_pass's block (per thread: kept between calls, ~30 KB)
+struct ContactScratch {
+  ContactGather in;
+  ContactBlockOut out;
+  std::uint32_t k[kContactBlock];      // the touching pairs of the block
+  std::uint32_t apart[kContactBlock];  // the others
+};
+thread_local ContactScratch contact_scratch;
+
+ContactBlockFn contact_at(Isa isa) {
+  switch (isa) {
+    case Isa::Avx512:
+      return &contact_avx512;
+    case Isa::Avx2:
+      return &contact_avx2;
+    default:
+      return &contact_baseline;
+  }
+}
 }  // namespace
 
 std::size_t HopkinsContact::block_of(std::size_t b) const {
@@ -697,62 +782,106 @@ void HopkinsContact::contact_pass(ElementStore& e, const PairList& pairs,
   const bool shifts = pairs.has_shifts();
   if (ridge_inc_.size() != pairs.size()) ridge_inc_.assign(pairs.size(), 0.0);
   double* ridge = ridge_inc_.data();
-  const bool ridging = p_.ridging;
-  for (const std::uint32_t k : list) {
-    BondForce* out = nullptr;  // the kept result (zero when the pair adds nothing)
-    if constexpr (P == Pass::kOwned) {
-      if (pair_ghost_[k]) continue;
-      if (pair_slot_[k] >= 0) out = &pair_res_[static_cast<std::size_t>(pair_slot_[k])];
-    } else if constexpr (P == Pass::kStore) {
-      out = &pair_res_[static_cast<std::size_t>(pair_slot_[k])];
+  ContactGather& g = contact_scratch.in;
+  ContactBlockOut& o = contact_scratch.out;
+  std::uint32_t* touching = contact_scratch.k;
+  const ContactBlockFn mechanics = contact_at(isa_);
+  std::uint32_t* apart = contact_scratch.apart;
+  auto kept = [&](std::uint32_t k) -> BondForce* {  // the kept result of pair k, or null
+    if constexpr (P == Pass::kAll) return nullptr;
+    const std::int32_t slot = pair_slot_[k];
+    return slot >= 0 ? &pair_res_[static_cast<std::size_t>(slot)] : nullptr;
+  };
+  // The list in blocks of kContactBlock pairs: the distance test (no branch on its outcome:
+  // the touching pairs go to the block, the others to `apart`), the other inputs of the
+  // touching ones, the mechanics over the block (vectorised), then each touching pair's
+  // history, ridging growth, kept result and forces in list order (the serial sums).
+  std::size_t at = 0;
+  while (at < list.size()) {
+    const std::size_t end = std::min(list.size(), at + kContactBlock);
+    std::size_t nt = 0, na = 0;
+    for (; at < end; ++at) {
+      const std::uint32_t k = list[at];
+      if constexpr (P == Pass::kOwned) {
+        if (pair_ghost_[k]) continue;
+      }
+      const std::uint32_t i = pairs.i[k], j = pairs.j[k];
+      double dx = e.x[j] - e.x[i], dy = e.y[j] - e.y[i];
+      if (shifts) {
+        dx += pairs.shift_x[k];
+        dy += pairs.shift_y[k];
+      }
+      const double ri = e.radius[i], rj = e.radius[j], rs = ri + rj;
+      const double d2 = dx * dx + dy * dy;
+      const bool touch = !(d2 >= rs * rs);
+      touching[nt] = k;
+      g.dx[nt] = dx;
+      g.dy[nt] = dy;
+      g.d2[nt] = d2;
+      g.rs[nt] = rs;
+      g.ri[nt] = ri;
+      g.rj[nt] = rj;
+      apart[na] = k;
+      nt += touch;
+      na += !touch;
     }
-    const std::uint32_t i = pairs.i[k], j = pairs.j[k];
-    double dx = e.x[j] - e.x[i], dy = e.y[j] - e.y[i];
-    if (shifts) {
-      dx += pairs.shift_x[k];
-      dy += pairs.shift_y[k];
-    }
-    const double ri = e.radius[i], rj = e.radius[j], rs = ri + rj;
-    const double d2 = dx * dx + dy * dy;
-    HopkinsContactHistory& h = hist_[k];
-    if (d2 >= rs * rs) {
-      h = HopkinsContactHistory{};
+    for (std::size_t q = 0; q < na; ++q) {  // apart: no spring, no force
+      const std::uint32_t k = apart[q];
+      hist_[k] = HopkinsContactHistory{};
       ridge[k] = 0.0;
-      if (out) *out = BondForce{};
-      continue;
+      if (BondForce* out = kept(k)) *out = BondForce{};
     }
-    const bool fi = e.is_fixed(i), fj = e.is_fixed(j);
-    if (fi && fj) {
-      ridge[k] = 0.0;
-      if (out) *out = BondForce{};
-      continue;
+    std::size_t n = 0;
+    for (std::size_t q = 0; q < nt; ++q) {
+      const std::uint32_t k = touching[q], i = pairs.i[k], j = pairs.j[k];
+      const bool fi = e.is_fixed(i), fj = e.is_fixed(j);
+      if (fi && fj) {  // two coast elements (not listed by the neighbor search)
+        ridge[k] = 0.0;
+        if (BondForce* out = kept(k)) *out = BondForce{};
+        continue;
+      }
+      if (n != q) {  // closes the gap a pair of coast elements left
+        touching[n] = k;
+        for (double* a : {g.dx, g.dy, g.d2, g.rs, g.ri, g.rj}) a[n] = a[q];
+      }
+      const double ri = g.ri[n], rj = g.rj[n];
+      g.dvx[n] = e.vx[j] - e.vx[i];
+      g.dvy[n] = e.vy[j] - e.vy[i];
+      g.w[n] = e.omega[i] * ri + e.omega[j] * rj;
+      const std::uint32_t si = fi ? j : i, sj = fj ? i : j;  // whose thickness each side takes
+      g.vi[n] = e.ice_volume[si];
+      g.ai[n] = e.ice_area[si];
+      g.vj[n] = e.ice_volume[sj];
+      g.aj[n] = e.ice_area[sj];
+      g.mi[n] = e.mass[i];
+      g.mj[n] = e.mass[j];
+      g.one[n] = fi || fj ? 1.0 : 0.0;
+      g.m1[n] = fi ? e.mass[j] : e.mass[i];
+      const HopkinsContactHistory& h = hist_[k];
+      g.xi_x[n] = h.xi_x;
+      g.xi_y[n] = h.xi_y;
+      g.dp[n] = h.delta_p;
+      ++n;
     }
-    const double d = std::sqrt(d2);
-    ContactKinematics kin;
-    kin.nx = dx / d;
-    kin.ny = dy / d;
-    kin.delta = rs - d;
-    const double dvx = e.vx[j] - e.vx[i], dvy = e.vy[j] - e.vy[i];
-    kin.vn = dvx * kin.nx + dvy * kin.ny;
-    kin.vt = -dvx * kin.ny + dvy * kin.nx - (e.omega[i] * ri + e.omega[j] * rj);
-    const double hi = fi ? e.thickness(j) : e.thickness(i);
-    const double hj = fj ? e.thickness(i) : e.thickness(j);
-    const HopkinsContactGeometry g = hopkins_contact_geometry(cp_, ri, rj, hi, hj);
-    const double m_red = fi   ? e.mass[j]
-                         : fj ? e.mass[i]
-                              : e.mass[i] * e.mass[j] / (e.mass[i] + e.mass[j]);
-    const ContactForce F = hopkins_contact_force(cp_, g, kin, ri, rj, m_red, dt, h);
-    // the ridging of after_substep: the same overlap and footprints (the half kick between
-    // changes velocities only), delta_p as the force left it (unchanged)
-    ridge[k] = ridging ? hopkins_ridge_increment(g, kin.delta, h.delta_p) : 0.0;
-    if (out) *out = BondForce{F.fx, F.fy, F.ti, F.tj};
-    if constexpr (P == Pass::kStore) continue;
-    fx[i] += F.fx;
-    fy[i] += F.fy;
-    fx[j] -= F.fx;
-    fy[j] -= F.fy;
-    tq[i] += F.ti;
-    tq[j] += F.tj;
+    if (n == 0) continue;
+    mechanics(n, cp_, dt, p_.ridging, g, o);
+    for (std::size_t q = 0; q < n; ++q) {
+      const std::uint32_t k = touching[q];
+      hist_[k].xi_x = o.xi_x[q];
+      hist_[k].xi_y = o.xi_y[q];
+      // the ridging of after_substep: the same overlap and footprints (the half kick between
+      // changes velocities only), delta_p as the force left it (unchanged)
+      ridge[k] = o.ridge[q];
+      if (BondForce* out = kept(k)) *out = {o.fx[q], o.fy[q], o.ti[q], o.tj[q]};
+      if constexpr (P == Pass::kStore) continue;
+      const std::uint32_t i = pairs.i[k], j = pairs.j[k];
+      fx[i] += o.fx[q];
+      fy[i] += o.fy[q];
+      fx[j] -= o.fx[q];
+      fy[j] -= o.fy[q];
+      tq[i] += o.ti[q];
+      tq[j] += o.tj[q];
+    }
   }
 }
 

@@ -67,16 +67,19 @@ struct RunOut {
   std::vector<double> fx, fy, tq, x, y, vx, vy, theta, omega, chi1, chi2, ev;
   std::vector<std::uint8_t> intact;
   std::uint64_t partial = 0, full = 0;
+  double ridged = 0;  // area lost to ridging by the unbonded contacts, m2
 };
 
-RunOut run_plate(Isa isa, double zeta_b, int steps) {
-  Plate s = make_plate(12, 20.0);
+// tau 20 Pa, sigma_c 4 sigma_t: a cracking plate; 1000 Pa and 0.3 sigma_t: crushed against the
+// fixed row, its broken bonds' contacts (the unbonded contact pass) ridging
+RunOut run_plate(Isa isa, double zeta_b, int steps, double tau = 20.0, double sc_ratio = 4.0) {
+  Plate s = make_plate(12, tau);
   ElementStore& e = s.e;
   HopkinsParams p;
   p.E = 1e9;
   p.nu = 0.3;
   p.sigma_t0 = 1e5;
-  p.sigma_c0 = 4 * p.sigma_t0;
+  p.sigma_c0 = sc_ratio * p.sigma_t0;
   p.zeta_b = zeta_b;
   HopkinsContact c(p);
   c.set_isa(isa);
@@ -120,6 +123,7 @@ RunOut run_plate(Isa isa, double zeta_b, int steps) {
   }
   o.partial = c.bonds().counts().partial;
   o.full = c.bonds().counts().full();
+  o.ridged = c.ridged_area();
   return o;
 }
 
@@ -139,6 +143,7 @@ void expect_same(const RunOut& a, const RunOut& b, Isa isa) {
   EXPECT_TRUE(same_bits(a.ev, b.ev)) << isa_name(isa) << " break events";
   EXPECT_EQ(a.partial, b.partial) << isa_name(isa);
   EXPECT_EQ(a.full, b.full) << isa_name(isa);
+  EXPECT_EQ(a.ridged, b.ridged) << isa_name(isa);
 }
 
 // FNV-1a digest of the final state (printed: two machines' runs can be compared by eye)
@@ -180,6 +185,19 @@ TEST(BondRepro, CrackingPlateIsTheSameBitsAtEveryLevel) {
 
 TEST(BondRepro, CrackingPlateWithoutDampingIsTheSameBitsAtEveryLevel) {
   check_plate(0.0);  // c_n = 0: the per-bond constant arrays
+}
+
+TEST(BondRepro, CrushedPlateIsTheSameBitsAtEveryLevel) {
+  const int steps = 300;
+  const RunOut ref = run_plate(Isa::Baseline, 0.2, steps, 1000.0, 0.3);
+  std::printf("crushed: %llu full breaks, ridged area %.6g m2, state digest %016llx\n",
+              static_cast<unsigned long long>(ref.full), ref.ridged,
+              static_cast<unsigned long long>(digest(ref)));
+  EXPECT_GT(ref.full, 50u);
+  EXPECT_GT(ref.ridged, 0.0);  // the unbonded contacts touched beyond their yield overlap
+  const std::vector<Isa> levels = other_levels();
+  if (levels.empty()) GTEST_SKIP() << "this CPU has only the baseline instruction set";
+  for (Isa isa : levels) expect_same(ref, run_plate(isa, 0.2, steps, 1000.0, 0.3), isa);
 }
 
 TEST(BondRepro, UnsupportedLevelIsAConfigError) {
