@@ -523,7 +523,16 @@ void Model::remap_and_export() {
 
 void Model::rebuild_neighbors() {
   if (!neighbors_) return;
-  const std::vector<std::size_t>& perm = neighbors_->build(elements_, domain_);
+  // In a parallel run the ranks share the pair search (each its block of the elements).
+  PairSearchSplit split;
+  split.rank = comm_.rank();
+  split.size = comm_.size();
+  split.concat = [this](const std::vector<char>& mine, std::vector<char>& all,
+                        std::vector<std::size_t>& counts) {
+    comm_.allgatherv_into(mine.data(), mine.size(), all, counts);
+  };
+  const std::vector<std::size_t>& perm =
+      neighbors_->build(elements_, domain_, comm_.parallel() ? &split : nullptr);
   auto permute = [&perm](auto& v) {
     if (v.size() != perm.size()) return;  // not in use
     auto old = v;

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/error.hpp"
 
@@ -79,7 +81,8 @@ NeighborList::NeighborList(NeighborParams params) : params_(params) {
   }
 }
 
-const std::vector<std::size_t>& NeighborList::build(ElementStore& e, const Domain& domain) {
+const std::vector<std::size_t>& NeighborList::build(ElementStore& e, const Domain& domain,
+                                                    const PairSearchSplit* split) {
   const std::size_t n = e.size();
   pairs_.clear();
   perm_.resize(n);
@@ -180,16 +183,21 @@ const std::vector<std::size_t>& NeighborList::build(ElementStore& e, const Domai
   };
   std::vector<Partner> found;
   found.reserve(64);
+  // This rank's block of the elements i (all of them without a split): the pairs come out
+  // sorted by i, so the blocks' pairs in rank order are the whole list.
+  const bool shared = split && split->size > 1;
+  const std::size_t a_lo = shared ? n * split->rank / split->size : 0;
+  const std::size_t a_hi = shared ? n * (split->rank + 1) / split->size : n;
   std::vector<std::uint32_t> pa, pb;
   std::vector<double> psx, psy;
-  pa.reserve(3 * n);
-  pb.reserve(3 * n);
+  pa.reserve(3 * (a_hi - a_lo));
+  pb.reserve(3 * (a_hi - a_lo));
   if (periodic) {
-    psx.reserve(3 * n);
-    psy.reserve(3 * n);
+    psx.reserve(3 * (a_hi - a_lo));
+    psy.reserve(3 * (a_hi - a_lo));
   }
   const std::uint8_t fixed = static_cast<std::uint8_t>(ElementKind::Fixed);
-  for (std::size_t a = 0; a < n; ++a) {
+  for (std::size_t a = a_lo; a < a_hi; ++a) {
     const int cx = static_cast<int>(cell[a] % static_cast<std::uint32_t>(ax.n));
     const int cy = static_cast<int>(cell[a] / static_cast<std::uint32_t>(ax.n));
     int sx[3], sy[3];
@@ -232,6 +240,8 @@ const std::vector<std::size_t>& NeighborList::build(ElementStore& e, const Domai
     }
   }
 
+  if (shared) gather_search(*split, periodic, pa, pb, psx, psy);
+
   // Order: the unshifted pairs, then the shifted ones, each part keeping the (i, j) order of
   // the search (a stable partition). Every pair has i < j (local index) by construction.
   const std::size_t np = pa.size();
@@ -259,6 +269,62 @@ const std::vector<std::size_t>& NeighborList::build(ElementStore& e, const Domai
   x0_ = e.x;
   y0_ = e.y;
   return perm_;
+}
+
+void NeighborList::gather_search(const PairSearchSplit& split, bool periodic,
+                                 std::vector<std::uint32_t>& pa, std::vector<std::uint32_t>& pb,
+                                 std::vector<double>& psx, std::vector<double>& psy) {
+  // Per rank: its pair count, then i, j and (periodic) the image shifts of its pairs.
+  const std::size_t np = pa.size();
+  const std::size_t per_pair = 2 * sizeof(std::uint32_t) + (periodic ? 2 * sizeof(double) : 0);
+  search_mine_.resize(sizeof(std::uint64_t) + np * per_pair);
+  char* out = search_mine_.data();
+  auto put = [&out](const auto* v, std::size_t count) {
+    std::memcpy(out, v, count * sizeof(*v));
+    out += count * sizeof(*v);
+  };
+  const std::uint64_t count = np;
+  put(&count, 1);
+  put(pa.data(), np);
+  put(pb.data(), np);
+  if (periodic) {
+    put(psx.data(), np);
+    put(psy.data(), np);
+  }
+  std::vector<std::size_t> bytes;
+  split.concat(search_mine_, search_all_, bytes);
+  std::size_t total = 0;
+  for (std::size_t at = 0, r = 0; r < bytes.size(); at += bytes[r], ++r) {
+    std::uint64_t c = 0;
+    std::memcpy(&c, search_all_.data() + at, sizeof(c));
+    if (bytes[r] != sizeof(c) + c * per_pair)
+      throw std::logic_error("NeighborList: a rank's pair search does not match its size");
+    total += c;
+  }
+  pa.resize(total);
+  pb.resize(total);
+  if (periodic) {
+    psx.resize(total);
+    psy.resize(total);
+  }
+  std::size_t q = 0;
+  for (std::size_t at = 0, r = 0; r < bytes.size(); at += bytes[r], ++r) {
+    const char* in = search_all_.data() + at;
+    std::uint64_t c = 0;
+    std::memcpy(&c, in, sizeof(c));
+    in += sizeof(c);
+    auto get = [&in, c](auto* v) {
+      std::memcpy(v, in, c * sizeof(*v));
+      in += c * sizeof(*v);
+    };
+    get(pa.data() + q);
+    get(pb.data() + q);
+    if (periodic) {
+      get(psx.data() + q);
+      get(psy.data() + q);
+    }
+    q += c;
+  }
 }
 
 bool NeighborList::needs_rebuild(const ElementStore& e, const Domain& domain,

@@ -35,6 +35,17 @@ struct NeighborParams {
   bool reorder = true;   // reorder elements along a Morton curve at each build
 };
 
+/// The pair search of a build shared by the ranks of a parallel run: rank `rank` of `size`
+/// searches the partners of its block of the (reordered) elements, and `concat` puts every
+/// rank's bytes one after the other in rank order into `all` (an allgatherv; `all` is kept
+/// between builds). Every rank gets the list of a serial build, bit for bit.
+struct PairSearchSplit {
+  int rank = 0, size = 1;
+  std::function<void(const std::vector<char>& mine, std::vector<char>& all,
+                     std::vector<std::size_t>& counts)>
+      concat;
+};
+
 class NeighborList {
  public:
   explicit NeighborList(NeighborParams params = {});
@@ -43,7 +54,9 @@ class NeighborList {
   /// Returns the permutation applied to the store (new element k = old element perm[k]);
   /// the identity when reorder is off. Throws floes::Error when a periodic length is shorter
   /// than twice the largest cutoff (the nearest image would not be unique).
-  const std::vector<std::size_t>& build(ElementStore& elements, const Domain& domain);
+  /// With `split`, the search is shared by the ranks (every rank must call build).
+  const std::vector<std::size_t>& build(ElementStore& elements, const Domain& domain,
+                                        const PairSearchSplit* split = nullptr);
 
   /// True only when some element moved more than skin / 2 since the last build (exact test on
   /// the stored build positions, minimum image in periodic directions). Also true before the
@@ -101,6 +114,10 @@ class NeighborList {
 
  private:
   double max_displacement2(const ElementStore& elements, const Domain& domain) const;
+  // A split search: this rank's pairs out, every rank's in (rank order) in their place.
+  void gather_search(const PairSearchSplit& split, bool periodic, std::vector<std::uint32_t>& pa,
+                     std::vector<std::uint32_t>& pb, std::vector<double>& psx,
+                     std::vector<double>& psy);
 
   NeighborParams params_;
   PairList pairs_;
@@ -109,6 +126,7 @@ class NeighborList {
   double bound_ = 0.0;           // summed displacement bound since the last exact test, m
   std::size_t builds_ = 0;
   bool built_ = false;
+  std::vector<char> search_mine_, search_all_;  // a split search's pairs (kept: no new pages)
 };
 
 /// All pairs within r_i + r_j + skin by an O(N^2) search, as (lower id, higher id) sorted;

@@ -7,6 +7,7 @@
 // count of every element id, and the sum of the tangential springs, printed per step.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <map>
 
@@ -15,6 +16,7 @@
 #include "driver/run_loop.hpp"
 #include "model/coupling_fields.hpp"
 #include "model/model.hpp"
+#include "neighbors/neighbor_list.hpp"
 #include "parallel/comm.hpp"
 #include "remap/simip_fields.hpp"
 
@@ -173,6 +175,60 @@ TEST(StateMpi, ReplicatedDynamics) {
 
 TEST(StateMpi, ThermodynamicsCreationRemovalEveryStep) {
   side_by_side(FLOES_SOURCE_DIR "/tests/regression/mpi/thermo_scene.yaml", {}, 16, 50);
+}
+
+// The pair search shared by the ranks (PairSearchSplit, each rank its block of the elements)
+// gives every rank the list and the reorder of a serial build: random discs of mixed radii and
+// some coast elements, periodic or not, from a few elements (fewer than the ranks: empty
+// blocks) to thousands.
+TEST(NeighborSplit, SharedSearchGivesTheSerialList) {
+  const Comm& world = Comm::world();
+  for (const bool periodic : {false, true})
+    for (const std::size_t n :
+         {std::size_t{0}, std::size_t{3}, std::size_t{401}, std::size_t{5000}}) {
+      SCOPED_TRACE(::testing::Message() << "periodic " << periodic << ", " << n << " elements");
+      const Domain d{0.0, 15e3, 0.0, 12e3, periodic, periodic};  // 15 km x 12 km
+      ElementStore serial;
+      std::uint64_t seed = 12345;  // the same discs on every rank
+      auto uniform = [&seed]() {
+        seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+        return static_cast<double>(seed >> 11) * 0x1.0p-53;
+      };
+      for (std::size_t k = 0; k < n; ++k) {
+        ElementInit in;
+        in.x = 15e3 * uniform();
+        in.y = 12e3 * uniform();
+        in.radius = 200.0 + 300.0 * uniform();
+        in.ice_area = M_PI * in.radius * in.radius;
+        in.ice_volume = in.ice_area;
+        in.kind = uniform() < 0.1 ? ElementKind::Fixed : ElementKind::Mobile;
+        serial.add(in);
+      }
+      ElementStore shared = serial;
+      NeighborList a(NeighborParams{100.0, true}), b(NeighborParams{100.0, true});
+      const std::vector<std::size_t> pa = a.build(serial, d);
+      PairSearchSplit split;
+      split.rank = world.rank();
+      split.size = world.size();
+      split.concat = [&world](const std::vector<char>& mine, std::vector<char>& all,
+                              std::vector<std::size_t>& counts) {
+        world.allgatherv_into(mine.data(), mine.size(), all, counts);
+      };
+      const std::vector<std::size_t> pb = b.build(shared, d, &split);
+      EXPECT_EQ(pa, pb);
+      const PairList &la = a.pairs(), &lb = b.pairs();
+      EXPECT_EQ(la.i, lb.i);
+      EXPECT_EQ(la.j, lb.j);
+      EXPECT_EQ(la.shifted_begin, lb.shifted_begin);
+      ASSERT_EQ(la.shift_x.size(), lb.shift_x.size());
+      if (!la.shift_x.empty()) {
+        EXPECT_EQ(std::memcmp(la.shift_x.data(), lb.shift_x.data(), la.shift_x.size() * 8), 0);
+        EXPECT_EQ(std::memcmp(la.shift_y.data(), lb.shift_y.data(), la.shift_y.size() * 8), 0);
+      }
+      if (n >= 401) {
+        EXPECT_GT(la.size(), n);  // the scene has pairs to find
+      }
+    }
 }
 
 int main(int argc, char** argv) {
