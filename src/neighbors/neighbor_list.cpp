@@ -280,6 +280,7 @@ void NeighborList::gather_search(const PairSearchSplit& split, bool periodic,
   search_mine_.resize(sizeof(std::uint64_t) + np * per_pair);
   char* out = search_mine_.data();
   auto put = [&out](const auto* v, std::size_t count) {
+    if (count == 0) return;  // (v may be null)
     std::memcpy(out, v, count * sizeof(*v));
     out += count * sizeof(*v);
   };
@@ -314,6 +315,7 @@ void NeighborList::gather_search(const PairSearchSplit& split, bool periodic,
     std::memcpy(&c, in, sizeof(c));
     in += sizeof(c);
     auto get = [&in, c](auto* v) {
+      if (c == 0) return;
       std::memcpy(v, in, c * sizeof(*v));
       in += c * sizeof(*v);
     };
