@@ -416,7 +416,7 @@ constexpr std::size_t kContactBlock = 128;
 // order (i, j the pair's two elements; for a coast element the other one's thickness).
 struct ContactGather {
   double dx[kContactBlock], dy[kContactBlock];    // x_j - x_i (with the pair's shift), m
-  double d2[kContactBlock], rs[kContactBlock];    // |x_j - x_i|^2, r_i + r_j
+  double d2[kContactBlock];                       // |x_j - x_i|^2, m2
   double ri[kContactBlock], rj[kContactBlock];    // radii, m
   double dvx[kContactBlock], dvy[kContactBlock];  // v_j - v_i, m s-1
   double w[kContactBlock];                        // omega_i r_i + omega_j r_j, m s-1
@@ -443,7 +443,7 @@ struct ContactBlockOut {
     ContactKinematics kin;
     kin.nx = g.dx[q] / d;
     kin.ny = g.dy[q] / d;
-    kin.delta = g.rs[q] - d;
+    kin.delta = (g.ri[q] + g.rj[q]) - d;
     kin.vn = g.dvx[q] * kin.nx + g.dvy[q] * kin.ny;
     kin.vt = -g.dvx[q] * kin.ny + g.dvy[q] * kin.nx - g.w[q];
     const double hi = g.vi[q] / g.ai[q], hj = g.vj[q] / g.aj[q];
@@ -818,7 +818,6 @@ void HopkinsContact::contact_pass(ElementStore& e, const PairList& pairs,
       g.dx[nt] = dx;
       g.dy[nt] = dy;
       g.d2[nt] = d2;
-      g.rs[nt] = rs;
       g.ri[nt] = ri;
       g.rj[nt] = rj;
       apart[na] = k;
@@ -842,7 +841,7 @@ void HopkinsContact::contact_pass(ElementStore& e, const PairList& pairs,
       }
       if (n != q) {  // closes the gap a pair of coast elements left
         touching[n] = k;
-        for (double* a : {g.dx, g.dy, g.d2, g.rs, g.ri, g.rj}) a[n] = a[q];
+        for (double* a : {g.dx, g.dy, g.d2, g.ri, g.rj}) a[n] = a[q];
       }
       const double ri = g.ri[n], rj = g.rj[n];
       g.dvx[n] = e.vx[j] - e.vx[i];

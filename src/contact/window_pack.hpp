@@ -127,6 +127,17 @@ class Reader {
     at_ += n * sizeof(T);
     return v;
   }
+  /// What put_vector wrote, appended to `dst` (one copy).
+  template <class T>
+  void append_vector(std::vector<T>& dst) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const std::size_t n = get<std::size_t>();
+    need(n * sizeof(T));
+    const std::size_t at = dst.size();
+    dst.resize(at + n);
+    if (n) std::memcpy(dst.data() + at, b_.data() + at_, n * sizeof(T));
+    at_ += n * sizeof(T);
+  }
   /// What put_vector wrote, without a copy: valid while the buffer is.
   template <class T>
   PackedArray<T> get_array() {

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "contact/window_pack.hpp"
 #include "core/error.hpp"
 
 namespace floes {
@@ -274,58 +275,31 @@ const std::vector<std::size_t>& NeighborList::build(ElementStore& e, const Domai
 void NeighborList::gather_search(const PairSearchSplit& split, bool periodic,
                                  std::vector<std::uint32_t>& pa, std::vector<std::uint32_t>& pb,
                                  std::vector<double>& psx, std::vector<double>& psy) {
-  // Per rank: its pair count, then i, j and (periodic) the image shifts of its pairs.
-  const std::size_t np = pa.size();
-  const std::size_t per_pair = 2 * sizeof(std::uint32_t) + (periodic ? 2 * sizeof(double) : 0);
-  search_mine_.resize(sizeof(std::uint64_t) + np * per_pair);
-  char* out = search_mine_.data();
-  auto put = [&out](const auto* v, std::size_t count) {
-    if (count == 0) return;  // (v may be null)
-    std::memcpy(out, v, count * sizeof(*v));
-    out += count * sizeof(*v);
-  };
-  const std::uint64_t count = np;
-  put(&count, 1);
-  put(pa.data(), np);
-  put(pb.data(), np);
+  namespace wp = window_pack;
+  // Per rank: i, j and (periodic) the image shifts of its pairs.
+  search_mine_.clear();
+  wp::put_vector(search_mine_, pa);
+  wp::put_vector(search_mine_, pb);
   if (periodic) {
-    put(psx.data(), np);
-    put(psy.data(), np);
+    wp::put_vector(search_mine_, psx);
+    wp::put_vector(search_mine_, psy);
   }
   std::vector<std::size_t> bytes;
   split.concat(search_mine_, search_all_, bytes);
-  std::size_t total = 0;
+  pa.clear();
+  pb.clear();
+  psx.clear();
+  psy.clear();
   for (std::size_t at = 0, r = 0; r < bytes.size(); at += bytes[r], ++r) {
-    std::uint64_t c = 0;
-    std::memcpy(&c, search_all_.data() + at, sizeof(c));
-    if (bytes[r] != sizeof(c) + c * per_pair)
-      throw std::logic_error("NeighborList: a rank's pair search does not match its size");
-    total += c;
-  }
-  pa.resize(total);
-  pb.resize(total);
-  if (periodic) {
-    psx.resize(total);
-    psy.resize(total);
-  }
-  std::size_t q = 0;
-  for (std::size_t at = 0, r = 0; r < bytes.size(); at += bytes[r], ++r) {
-    const char* in = search_all_.data() + at;
-    std::uint64_t c = 0;
-    std::memcpy(&c, in, sizeof(c));
-    in += sizeof(c);
-    auto get = [&in, c](auto* v) {
-      if (c == 0) return;
-      std::memcpy(v, in, c * sizeof(*v));
-      in += c * sizeof(*v);
-    };
-    get(pa.data() + q);
-    get(pb.data() + q);
+    wp::Reader in(std::span<const char>(search_all_.data() + at, bytes[r]));
+    in.append_vector(pa);
+    in.append_vector(pb);
     if (periodic) {
-      get(psx.data() + q);
-      get(psy.data() + q);
+      in.append_vector(psx);
+      in.append_vector(psy);
     }
-    q += c;
+    if (!in.done() || pb.size() != pa.size() || (periodic && psx.size() != pa.size()))
+      throw std::logic_error("NeighborList: a rank's pair search does not match its size");
   }
 }
 
