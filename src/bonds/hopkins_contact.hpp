@@ -101,6 +101,7 @@ class HopkinsContact final : public ContactModel {
   /// pass as in add_forces. The owned pass reads no ghost value: the ridged footprints that
   /// come with the halo enter only pairs with a ghost (after_halo adjusts only those).
   bool splits_forces() const override { return true; }
+  bool changes_footprints() const override { return p_.ridging; }
   bool needs_force_split() const override { return false; }
   void add_forces_owned(ElementStore& local_elements, const PairList& local_pairs,
                         const ForceSplit& split, const Domain& domain, double dt) override;

@@ -89,6 +89,10 @@ class ContactModel {
   virtual std::vector<std::vector<double>*> deferred_halo_fields(ElementStore& local_elements) {
     return {};
   }
+  /// Whether after_substep may change footprints (radius, ice area) and so masses and
+  /// inertias (ridging). false: the close of a window gathers positions, velocities and forces
+  /// only, the footprints being those the window opened with.
+  virtual bool changes_footprints() const { return true; }
   /// On a local copy, after the halo that carried deferred_halo_fields(): finish what depends
   /// on the ghosts' new values (every rank calls it at the same point).
   virtual void after_halo(ElementStore& local_elements, const PairList& local_pairs) {}

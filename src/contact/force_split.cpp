@@ -5,23 +5,24 @@
 namespace floes {
 
 namespace {
+// v[q] = v[order[q]], through `tmp` (which ends up holding v's old storage).
 template <class T>
-void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
-  std::vector<T> out(order.size());
-  for (std::size_t q = 0; q < order.size(); ++q) out[q] = v[order[q]];
-  v.swap(out);
+void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& tmp) {
+  tmp.resize(order.size());
+  for (std::size_t q = 0; q < order.size(); ++q) tmp[q] = v[order[q]];
+  v.swap(tmp);
 }
 }  // namespace
 
-ForceSplit split_pairs(PairList& p, std::vector<std::uint32_t>& pair_full,
-                       const std::vector<std::uint8_t>& owned) {
+void split_pairs(PairList& p, std::vector<std::uint32_t>& pair_full,
+                 const std::vector<std::uint8_t>& owned, ForceSplit& s, SplitScratch& sc) {
   const std::size_t n = p.size();
   const std::size_t sb = p.shifted_begin < n ? p.shifted_begin : n;
   if (pair_full.size() != n) throw std::logic_error("split_pairs: pair_full is not aligned");
-  ForceSplit s;
   s.late.resize(owned.size());
   for (std::size_t k = 0; k < owned.size(); ++k) s.late[k] = owned[k] ? 0 : 1;
-  std::vector<std::uint8_t> ghost(n);
+  std::vector<std::uint8_t>& ghost = sc.ghost;
+  ghost.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = p.i[k], j = p.j[k];
     if (!owned[i] && !owned[j])
@@ -29,7 +30,8 @@ ForceSplit split_pairs(PairList& p, std::vector<std::uint32_t>& pair_full,
     ghost[k] = !owned[i] || !owned[j];
     if (ghost[k]) s.late[i] = s.late[j] = 1;
   }
-  std::vector<std::uint32_t> order;
+  std::vector<std::uint32_t>& order = sc.order;
+  order.clear();
   order.reserve(n);
   auto part = [&](std::size_t b, std::size_t e, bool want_ghost) {
     for (std::size_t k = b; k < e; ++k)
@@ -41,15 +43,16 @@ ForceSplit split_pairs(PairList& p, std::vector<std::uint32_t>& pair_full,
   part(sb, n, false);
   s.shifted_owned_end = order.size();
   part(sb, n, true);
-  permute(p.i, order);
-  permute(p.j, order);
+  permute(p.i, order, sc.u32);
+  permute(p.j, order, sc.u32);
   if (p.has_shifts()) {
-    permute(p.shift_x, order);
-    permute(p.shift_y, order);
+    permute(p.shift_x, order, sc.f64);
+    permute(p.shift_y, order, sc.f64);
   }
-  permute(pair_full, order);
+  permute(pair_full, order, sc.u32);
   // Where each pair's result is found in the ghost pass (in processing order of each pass).
-  std::vector<std::int32_t> source(n, 0);
+  std::vector<std::int32_t>& source = sc.source;
+  source.assign(n, 0);
   auto has_late = [&](std::size_t q) { return s.late[p.i[q]] || s.late[p.j[q]]; };
   std::int32_t slot = 0, g = 0;
   for (std::size_t q = 0; q < s.owned_end; ++q)
@@ -60,8 +63,10 @@ ForceSplit split_pairs(PairList& p, std::vector<std::uint32_t>& pair_full,
   for (std::size_t q = s.shifted_owned_end; q < n; ++q) source[q] = -1 - g++;
   s.kept = static_cast<std::size_t>(slot);
   s.ghost_pairs = static_cast<std::size_t>(g);
-  std::vector<std::uint32_t> pos(n);
+  std::vector<std::uint32_t>& pos = sc.pos;
+  pos.resize(n);
   for (std::size_t q = 0; q < n; ++q) pos[order[q]] = static_cast<std::uint32_t>(q);
+  s.late_terms.clear();
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t q = pos[k];
     if (!has_late(q)) continue;
@@ -69,6 +74,13 @@ ForceSplit split_pairs(PairList& p, std::vector<std::uint32_t>& pair_full,
     s.late_terms.push_back(
         {i, j, source[q], static_cast<std::uint32_t>(s.late[i] | s.late[j] << 1)});
   }
+}
+
+ForceSplit split_pairs(PairList& p, std::vector<std::uint32_t>& pair_full,
+                       const std::vector<std::uint8_t>& owned) {
+  ForceSplit s;
+  SplitScratch scratch;
+  split_pairs(p, pair_full, owned, s, scratch);
   return s;
 }
 

@@ -42,9 +42,21 @@ struct ForceSplit {
   std::vector<LateTerm> late_terms;
 };
 
+/// split_pairs' working arrays, kept between windows: at 1M elements a window's pairs fill
+/// tens of MB, and fresh arrays at every opening were mostly page faults.
+struct SplitScratch {
+  std::vector<std::uint8_t> ghost;
+  std::vector<std::uint32_t> order, pos, u32;
+  std::vector<std::int32_t> source;
+  std::vector<double> f64;
+};
+
 /// Reorders `pairs` and `pair_full` (local pair -> full index, permuted alike) into the four
-/// ranges of ForceSplit and returns the split. `owned[k]` is 1 for the owned local elements;
-/// every pair must have at least one owned element.
+/// ranges of ForceSplit and writes the split to `out` (its storage reused). `owned[k]` is 1
+/// for the owned local elements; every pair must have at least one owned element.
+void split_pairs(PairList& pairs, std::vector<std::uint32_t>& pair_full,
+                 const std::vector<std::uint8_t>& owned, ForceSplit& out, SplitScratch& scratch);
+/// The same with fresh storage.
 ForceSplit split_pairs(PairList& pairs, std::vector<std::uint32_t>& pair_full,
                        const std::vector<std::uint8_t>& owned);
 

@@ -420,18 +420,25 @@ void Model::remap_and_export() {
   // Over-ice means Σ_e w_ec A_e q_e / a (a = a_c for state, or the clipped ice area
   // Si_ifrac × cell area for fluxes and stresses, so that Si_ifrac A_c F_c = Σ w A q),
   // remapped together in one reduction at the end.
+  // The products A_e q_e of this rank's own elements (the remap's block), in storage kept
+  // between coupling steps: fresh vectors of every element faulted in 40 MB of pages per step
+  // at 1M elements.
   struct OverIce {
-    std::vector<double> aq;
     double sign;
     std::vector<double>* out;
     bool clipped;
   };
   std::vector<OverIce> over;
+  const std::size_t own_lo = weights_.own_begin(), nown = weights_.own_end() - own_lo;
   auto over_ice = [&](const std::vector<double>& q, double sign, std::vector<double>& out,
                       bool clipped = false) {
-    std::vector<double> aq(n);
-    for (std::size_t i = 0; i < n; ++i) aq[i] = elements_.ice_area[i] * q[i];
-    over.push_back({std::move(aq), sign, &out, clipped});
+    if (over_ice_products_.size() <= over.size()) over_ice_products_.emplace_back();
+    std::vector<double>& aq = over_ice_products_[over.size()];
+    aq.resize(nown);
+    const double* a = elements_.ice_area.data() + own_lo;
+    const double* v = q.data() + own_lo;
+    for (std::size_t k = 0; k < nown; ++k) aq[k] = a[k] * v[k];
+    over.push_back({sign, &out, clipped});
   };
   auto& ex = exports_;
   const auto idx = [](const char* name) {
@@ -497,9 +504,9 @@ void Model::remap_and_export() {
     over_ice(tau_ocean_x_, -1.0, ex[idx("Fioi_taux")], true);
     over_ice(tau_ocean_y_, -1.0, ex[idx("Fioi_tauy")], true);
   }
-  std::vector<const std::vector<double>*> fields;
-  for (const OverIce& o : over) fields.push_back(&o.aq);
-  const std::vector<std::vector<double>> g = weights_.to_grid(fields);
+  std::vector<const double*> fields;
+  for (std::size_t k = 0; k < over.size(); ++k) fields.push_back(over_ice_products_[k].data());
+  const std::vector<std::vector<double>> g = weights_.to_grid_own(fields);
   for (std::size_t k = 0; k < over.size(); ++k) {
     for (std::size_t c = 0; c < nc; ++c) {
       const double a =
@@ -770,7 +777,10 @@ void Model::open_window() {
   // kWorkBond (the bond mechanics); each shared half and half by its two elements. Counting
   // a pair like a bond overweighted coast elements (many pairs, no bonds) by ~2.5x.
   constexpr double kWorkPair = 0.5, kWorkBond = 3.0;
-  std::vector<double> work(n, 1.0);
+  // (work, owner and local: arrays kept in the window between openings, as are the others
+  // below: fresh ones faulted in ~0.2 s of pages per opening at 1M elements)
+  std::vector<double>& work = w.work;
+  work.assign(n, 1.0);
   for (std::size_t k = 0; k < fp.size(); ++k) {
     work[fp.i[k]] += 0.5 * kWorkPair;
     work[fp.j[k]] += 0.5 * kWorkPair;
@@ -784,21 +794,25 @@ void Model::open_window() {
     for (std::size_t k = 0; k < n; ++k) work[k] *= balance_[k];
   }
   const std::vector<std::size_t> off = weighted_block_offsets(work, nr);
-  std::vector<int> owner(n);
+  std::vector<int>& owner = w.owner;
+  owner.resize(n);
   for (int r = 0; r < nr; ++r)
     for (std::size_t k = off[r]; k < off[r + 1]; ++k) owner[k] = r;
   if (!rebuild_perm_.empty() && rebuild_perm_.size() == n && w.offsets.size() == off.size() &&
       w.offsets.back() == n) {
-    std::vector<int> old_owner(n);
-    for (int r = 0; r < nr; ++r)
-      for (std::size_t k = w.offsets[r]; k < w.offsets[r + 1]; ++k) old_owner[k] = r;
+    const auto old_owner = [&w](std::size_t m) {  // the last blocks' owner of old index m
+      return static_cast<int>(std::upper_bound(w.offsets.begin(), w.offsets.end(), m) -
+                              w.offsets.begin()) -
+             1;
+    };
     for (std::size_t k = 0; k < n; ++k)
-      stats_.owner_changes += owner[k] != old_owner[rebuild_perm_[k]];
+      stats_.owner_changes += owner[k] != old_owner(rebuild_perm_[k]);
   }
   rebuild_perm_.clear();
   w.offsets = off;
   // Ghosts and the halo plan (full indices; every rank derives the same plan).
-  std::vector<std::uint8_t> local(n, 0);
+  std::vector<std::uint8_t>& local = w.local;
+  local.assign(n, 0);
   for (std::size_t k = off[me]; k < off[me + 1]; ++k) local[k] = 1;
   std::vector<std::vector<std::uint32_t>> send(nr), recv(nr);
   std::vector<std::uint8_t> adjacent(static_cast<std::size_t>(nr) * nr, 0);  // rank graph
@@ -884,8 +898,10 @@ void Model::open_window() {
   if (fp.shifted_begin >= fp.size()) pl.shifted_begin = pl.size();
   w.split = contact_->splits_forces();
   w.owned_forces_done = false;
-  w.force_split = w.split && contact_->needs_force_split() ? split_pairs(pl, w.pair_full, w.owned)
-                                                           : ForceSplit{};
+  if (w.split && contact_->needs_force_split())
+    split_pairs(pl, w.pair_full, w.owned, w.force_split, w.split_scratch);
+  else
+    w.force_split = ForceSplit{};
   w.contact = contact_->localize(elements_, fp, w.e, w.pairs, w.view(), w.spare.get());
   w.spare.reset();
   if (!w.contact) throw std::logic_error("Model: the contact model has no decomposed form");
@@ -1007,10 +1023,12 @@ void Model::close_window() {
     for (std::size_t k = w.own_lo; k < w.own_hi; ++k) dst[lo + (k - w.own_lo)] = src[k];
     full.push_back(dst.data());
   };
-  for (Field f :
-       {Field::X, Field::Y, Field::Vx, Field::Vy, Field::Theta, Field::Omega, Field::Radius,
-        Field::IceArea, Field::Mass, Field::Inertia, Field::Fx, Field::Fy, Field::Torque})
+  for (Field f : {Field::X, Field::Y, Field::Vx, Field::Vy, Field::Theta, Field::Omega, Field::Fx,
+                  Field::Fy, Field::Torque})
     put(w.e.field(f), elements_.field(f));
+  if (w.contact->changes_footprints())
+    for (Field f : {Field::Radius, Field::IceArea, Field::Mass, Field::Inertia})
+      put(w.e.field(f), elements_.field(f));
   put(w.tau_ocean_x, tau_ocean_x_);
   put(w.tau_ocean_y, tau_ocean_y_);
   comm_.allgather_blocks(full, w.offsets);

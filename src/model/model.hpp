@@ -203,6 +203,10 @@ class Model {
     // empty); owned_forces_done: this sub-step's owned pass has run.
     bool split = false, owned_forces_done = false;
     ForceSplit force_split;
+    SplitScratch split_scratch;
+    std::vector<double> work;  // open_window's scratch (full order)
+    std::vector<int> owner;
+    std::vector<std::uint8_t> local;
     // Arrays of e (and of contact) in each sub-step's halo: positions, angles, velocities
     // and the contact model's deferred_halo_fields() (also sent once at the close).
     std::vector<std::vector<double>*> halo_fields, deferred;
@@ -274,6 +278,8 @@ class Model {
   std::vector<double> east_x_, east_y_;
   // Thermodynamic export totals per cell (J, kg) not yet handed over (cells without ice).
   std::vector<std::vector<double>> pending_flux_;
+  // Export scratch: A_e q_e of the remap's own elements for each over-ice field.
+  std::vector<std::vector<double>> over_ice_products_;
   double last_dt_ = 1.0;  // s, the last coupling interval
   GridSampler sampler_;
   RemapWeights weights_;

@@ -240,17 +240,26 @@ void RemapWeights::plan_sums(std::size_t nc) {
 
 std::vector<std::vector<double>> RemapWeights::to_grid(
     const std::vector<const std::vector<double>*>& fields) const {
-  const std::size_t nf = fields.size(), nc = cell_count(), hi = own_end();
-  std::vector<double> bound(nf, 0.0);
-  std::size_t f = 0;
+  std::vector<const double*> own;
+  own.reserve(fields.size());
   for (const std::vector<double>* q : fields) {
     if (q->size() != element_count())
       throw Error("remap: element field has " + std::to_string(q->size()) +
                   " values, the weights were built for " + std::to_string(element_count()) +
                   " elements (rebuild the weights after adding or removing elements)");
+    own.push_back(q->data() + lo_);
+  }
+  return to_grid_own(own);
+}
+
+std::vector<std::vector<double>> RemapWeights::to_grid_own(
+    const std::vector<const double*>& fields) const {
+  const std::size_t nf = fields.size(), nc = cell_count(), hi = own_end() - lo_;
+  std::vector<double> bound(nf, 0.0);
+  std::size_t f = 0;
+  for (const double* v : fields) {
     double b[4] = {0.0, 0.0, 0.0, 0.0};  // locals (a store to bound[f] would chain the loop)
-    const double* v = q->data();
-    std::size_t e = lo_;
+    std::size_t e = 0;
     const auto finite_abs = [](double x) {
       const double a = std::abs(x);
       return a <= std::numeric_limits<double>::max() ? a : 0.0;  // inf, NaN: 0
@@ -272,7 +281,7 @@ std::vector<std::vector<double>> RemapWeights::to_grid(
   for (f = 0; f < nf; ++f) {  // field by field: raw pointers, nothing reloaded per weight
     std::int64_t* __restrict a = acc.group_words(f);
     const int low = acc.group_low(f);
-    const double* __restrict q = fields[f]->data() + lo_;
+    const double* __restrict q = fields[f];
     for (std::int64_t k = 0; k < ncol; ++k) {
       const double qk = q[k];
       for (std::int64_t p = outer[k]; p < outer[k + 1]; ++p)
@@ -362,11 +371,20 @@ std::vector<double> RemapWeights::distribute_extensive(const std::vector<double>
 
 GridIceState remap_ice_state(const Grid& grid, const ElementStore& st, const RemapWeights& w) {
   GridIceState s;
-  const std::size_t ne = st.size(), nc = grid.size();
-  std::vector<double> px(ne), py(ne);
-  for (std::size_t e = 0; e < ne; ++e) {
-    px[e] = st.mass[e] * st.vx[e];
-    py[e] = st.mass[e] * st.vy[e];
+  const std::size_t nc = grid.size();
+  if (st.size() != w.element_count())
+    throw Error("remap: the store has " + std::to_string(st.size()) +
+                " elements, the weights were built for " + std::to_string(w.element_count()) +
+                " (rebuild the weights after adding or removing elements)");
+  // The momenta of the own elements, in storage kept between calls (a coupling step at 1M
+  // elements would otherwise fault in 16 MB of fresh pages here).
+  static thread_local std::vector<double> px, py;
+  const std::size_t lo = w.own_begin(), nown = w.own_end() - lo;
+  px.resize(nown);
+  py.resize(nown);
+  for (std::size_t k = 0; k < nown; ++k) {
+    px[k] = st.mass[lo + k] * st.vx[lo + k];
+    py[k] = st.mass[lo + k] * st.vy[lo + k];
   }
   ExactSum area, volume;  // over the mapped elements of every rank
   for (std::size_t e = w.own_begin(); e < w.own_end(); ++e) {
@@ -379,7 +397,8 @@ GridIceState remap_ice_state(const Grid& grid, const ElementStore& st, const Rem
   volume.allreduce(w.comm());
   s.element_ice_area = area.value();
   s.element_ice_volume = volume.value();
-  auto g = w.to_grid({&st.ice_area, &st.ice_volume, &st.snow_volume, &st.mass, &px, &py});
+  auto g = w.to_grid_own({st.ice_area.data() + lo, st.ice_volume.data() + lo,
+                          st.snow_volume.data() + lo, st.mass.data() + lo, px.data(), py.data()});
   s.ice_area = std::move(g[0]);
   s.ice_volume = std::move(g[1]);
   s.snow_volume = std::move(g[2]);

@@ -98,6 +98,10 @@ class RemapWeights {
       std::initializer_list<const std::vector<double>*> element_values) const {
     return to_grid(std::vector<const std::vector<double>*>(element_values));
   }
+  /// The same, for values given over the own elements only: own_values[f][k] is the value
+  /// of element own_begin() + k. A caller that derives a quantity (a product, say) fills only
+  /// its own block, in storage it keeps between coupling steps.
+  std::vector<std::vector<double>> to_grid_own(const std::vector<const double*>& own_values) const;
   /// f_e = sum_c w_ec f_c: a flux per unit ice area on the grid (W m-2, N m-2, kg m-2 s-1)
   /// handed to elements with the transpose weights. Then sum_e A_e f_e = sum_c a_c f_c
   /// exactly, a_c = sum_e w_ec A_e the grid ice area.
