@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <random>
 
 #include "core/constants.hpp"
@@ -286,6 +287,38 @@ TEST(RemapG1, TransposeWeightsConserveFluxes) {
   for (std::size_t c = 0; c < g.size(); ++c) with_ice += a[c] > 0 ? Q[c] : 0.0;
   EXPECT_NEAR(sum(qe) / with_ice, 1.0, 1e-12);
   EXPECT_NEAR((with_ice + left) / sum(Q), 1.0, 1e-12);
+}
+
+TEST(RemapG1, OwnBlockValuesGiveTheFullFieldsBits) {
+  // to_grid_own reads the own block only: the products a caller derives there give the bits
+  // of to_grid on whole fields, and remap_ice_state's momenta those of m v on every element.
+  const Grid g = test_grid();
+  ElementStore st = random_elements(g, 300, 4);
+  for (std::size_t e = 0; e < st.size(); ++e) {
+    st.vx[e] = 0.1 * std::sin(0.7 * static_cast<double>(e));
+    st.vy[e] = -0.2 * std::cos(0.3 * static_cast<double>(e));
+  }
+  RemapWeights w;
+  w.build(g, st);
+  std::vector<double> px(st.size()), py(st.size());
+  for (std::size_t e = 0; e < st.size(); ++e) {
+    px[e] = st.mass[e] * st.vx[e];
+    py[e] = st.mass[e] * st.vy[e];
+  }
+  const auto full = w.to_grid({&st.ice_area, &px, &py});
+  const auto own = w.to_grid_own({st.ice_area.data() + w.own_begin(), px.data(), py.data()});
+  ASSERT_EQ(own.size(), 3u);
+  for (std::size_t f = 0; f < 3; ++f)
+    for (std::size_t c = 0; c < g.size(); ++c)
+      EXPECT_EQ(std::memcmp(&own[f][c], &full[f][c], sizeof(double)), 0) << f << " " << c;
+  const GridIceState s = remap_ice_state(g, st, w);
+  for (std::size_t c = 0; c < g.size(); ++c) {
+    EXPECT_EQ(std::memcmp(&s.momentum_x[c], &full[1][c], sizeof(double)), 0) << c;
+    EXPECT_EQ(std::memcmp(&s.momentum_y[c], &full[2][c], sizeof(double)), 0) << c;
+  }
+  // A store of another size than the weights' is refused, naming both counts.
+  ElementStore more = random_elements(g, 301, 4);
+  EXPECT_THROW(remap_ice_state(g, more, w), Error);
 }
 
 TEST(Sampler, BilinearAndLandAware) {
