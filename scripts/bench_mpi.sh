@@ -107,5 +107,24 @@ print("\nmedians (element-steps/s) and 2-rank efficiency = rate(np2) / (2 rate(n
 for code, case in sorted({(a, b) for a, b, _ in rates}):
     r1 = st.median(rates[(code, case, 'np1')]); r2 = st.median(rates[(code, case, 'np2')])
     print(f"{code:7s} {case:7s} np1 {r1:10.4g}  np2 {r2:10.4g}  speed-up {r2 / r1:5.2f}  efficiency {r2 / (2 * r1):5.2f}")
+# Per repetition (the np1 and np2 runs of one repetition are minutes apart), and, for each
+# floes case, paired with LAMMPS's repetition: on a shared host single runs spread by far more
+# than the gap measured, and the pairs are what the host's slow spells fall on alike.
+eff = {}
+for code, case in sorted({(a, b) for a, b, _ in rates}):
+    e = [b / (2 * a) for a, b in zip(rates[(code, case, 'np1')], rates[(code, case, 'np2')])]
+    eff[(code, case)] = e
+    if e:
+        print(f"{code:7s} {case:7s} efficiency per repetition {', '.join(f'{x:.2f}' for x in e)}"
+              f"  median {st.median(e):.2f}")
+lam = eff.get(('lammps', 'hooke'), [])
+for (code, case), e in sorted(eff.items()):
+    if code != 'floes' or not lam: continue
+    d = [a - b for a, b in zip(e, lam)]
+    if len(d) < 2: continue
+    se = st.stdev(d) / len(d) ** 0.5
+    ahead = sum(x > 0 for x in d)
+    print(f"floes {case} - lammps, paired by repetition: {st.mean(d):+.3f} +- {se:.3f} "
+          f"(mean +- standard error), floes ahead in {ahead} of {len(d)}")
 PY
 echo "# end $(date -u) $(uptime)"
