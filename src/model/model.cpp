@@ -532,8 +532,9 @@ void Model::rebuild_neighbors() {
   if (!neighbors_) return;
   // In a parallel run the ranks share the pair search (each its block of the elements).
   PairSearchSplit split;
-  split.rank = comm_.rank();
-  split.size = comm_.size();
+  const std::vector<std::size_t> block = block_offsets(elements_.size(), comm_.size());
+  split.begin = block[comm_.rank()];
+  split.end = block[comm_.rank() + 1];
   split.concat = [this](const std::vector<char>& mine, std::vector<char>& all,
                         std::vector<std::size_t>& counts) {
     comm_.allgatherv_into(mine.data(), mine.size(), all, counts);
@@ -550,12 +551,8 @@ void Model::rebuild_neighbors() {
     // New element k was old element perm[k]: its owner changes when the two positions fall in
     // different blocks (the offsets depend only on the count, which a build does not change).
     const std::vector<std::size_t> off = block_offsets(perm.size(), comm_.size());
-    auto owner = [&off](std::size_t k) {
-      return static_cast<std::size_t>(std::upper_bound(off.begin(), off.end(), k) - off.begin()) -
-             1;
-    };
     for (std::size_t k = 0; k < perm.size(); ++k)
-      stats_.owner_changes += owner(k) != owner(perm[k]);
+      stats_.owner_changes += block_of(off, k) != block_of(off, perm[k]);
   }
   if (!perm.empty()) {
     permute(uw_);
@@ -800,13 +797,8 @@ void Model::open_window() {
     for (std::size_t k = off[r]; k < off[r + 1]; ++k) owner[k] = r;
   if (!rebuild_perm_.empty() && rebuild_perm_.size() == n && w.offsets.size() == off.size() &&
       w.offsets.back() == n) {
-    const auto old_owner = [&w](std::size_t m) {  // the last blocks' owner of old index m
-      return static_cast<int>(std::upper_bound(w.offsets.begin(), w.offsets.end(), m) -
-                              w.offsets.begin()) -
-             1;
-    };
-    for (std::size_t k = 0; k < n; ++k)
-      stats_.owner_changes += owner[k] != old_owner(rebuild_perm_[k]);
+    for (std::size_t k = 0; k < n; ++k)  // the last blocks' owner of old index perm[k]
+      stats_.owner_changes += owner[k] != block_of(w.offsets, rebuild_perm_[k]);
   }
   rebuild_perm_.clear();
   w.offsets = off;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -186,9 +185,10 @@ const std::vector<std::size_t>& NeighborList::build(ElementStore& e, const Domai
   found.reserve(64);
   // This rank's block of the elements i (all of them without a split): the pairs come out
   // sorted by i, so the blocks' pairs in rank order are the whole list.
-  const bool shared = split && split->size > 1;
-  const std::size_t a_lo = shared ? n * split->rank / split->size : 0;
-  const std::size_t a_hi = shared ? n * (split->rank + 1) / split->size : n;
+  const bool shared = split != nullptr;
+  const std::size_t a_lo = shared ? split->begin : 0, a_hi = shared ? split->end : n;
+  if (a_lo > a_hi || a_hi > n)
+    throw std::logic_error("NeighborList: the split search's block is not within the elements");
   std::vector<std::uint32_t> pa, pb;
   std::vector<double> psx, psy;
   pa.reserve(3 * (a_hi - a_lo));

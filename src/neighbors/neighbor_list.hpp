@@ -35,12 +35,13 @@ struct NeighborParams {
   bool reorder = true;   // reorder elements along a Morton curve at each build
 };
 
-/// The pair search of a build shared by the ranks of a parallel run: rank `rank` of `size`
-/// searches the partners of its block of the (reordered) elements, and `concat` puts every
-/// rank's bytes one after the other in rank order into `all` (an allgatherv; `all` is kept
-/// between builds). Every rank gets the list of a serial build, bit for bit.
+/// The pair search of a build shared by the ranks of a parallel run: each rank searches the
+/// partners of its block [begin, end) of the (reordered) elements, the blocks in rank order
+/// covering them all (block_offsets), and `concat` puts every rank's bytes one after the other
+/// in rank order into `all` (an allgatherv; `all` is kept between builds). Every rank gets the
+/// list of a serial build, bit for bit.
 struct PairSearchSplit {
-  int rank = 0, size = 1;
+  std::size_t begin = 0, end = 0;
   std::function<void(const std::vector<char>& mine, std::vector<char>& all,
                      std::vector<std::size_t>& counts)>
       concat;

@@ -14,6 +14,11 @@ std::vector<std::size_t> block_offsets(std::size_t n, int parts) {
   return off;
 }
 
+int block_of(const std::vector<std::size_t>& off, std::size_t k) {
+  // the last offset <= k (empty blocks share their offset with the next one)
+  return static_cast<int>(std::upper_bound(off.begin(), off.end(), k) - off.begin()) - 1;
+}
+
 std::vector<std::size_t> weighted_block_offsets(const std::vector<double>& w, int parts) {
   if (parts < 1) throw Error("parallel: weighted_block_offsets needs at least one part");
   const std::size_t n = w.size(), p = static_cast<std::size_t>(parts);

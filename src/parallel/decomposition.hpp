@@ -16,6 +16,9 @@ namespace floes {
 /// block r = [off[r], off[r + 1]), off[0] = 0, off[parts] = n.
 std::vector<std::size_t> block_offsets(std::size_t n, int parts);
 
+/// The block that holds item k (0 <= k < off.back()): the r with off[r] <= k < off[r + 1].
+int block_of(const std::vector<std::size_t>& off, std::size_t k);
+
 /// Contiguous blocks of equal total weight (w[k] ≥ 0, the cost of item k): block r ends at the
 /// first item whose cumulative weight reaches (r + 1) / parts of the total. Deterministic.
 std::vector<std::size_t> weighted_block_offsets(const std::vector<double>& w, int parts);

@@ -18,6 +18,7 @@
 #include "model/model.hpp"
 #include "neighbors/neighbor_list.hpp"
 #include "parallel/comm.hpp"
+#include "parallel/decomposition.hpp"
 #include "remap/simip_fields.hpp"
 
 using namespace floes;
@@ -208,8 +209,9 @@ TEST(NeighborSplit, SharedSearchGivesTheSerialList) {
       NeighborList a(NeighborParams{100.0, true}), b(NeighborParams{100.0, true});
       const std::vector<std::size_t> pa = a.build(serial, d);
       PairSearchSplit split;
-      split.rank = world.rank();
-      split.size = world.size();
+      const std::vector<std::size_t> block = block_offsets(n, world.size());
+      split.begin = block[world.rank()];
+      split.end = block[world.rank() + 1];
       split.concat = [&world](const std::vector<char>& mine, std::vector<char>& all,
                               std::vector<std::size_t>& counts) {
         world.allgatherv_into(mine.data(), mine.size(), all, counts);
