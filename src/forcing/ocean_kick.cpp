@@ -264,6 +264,69 @@ FLOES_KICK_AVX512 std::size_t quartic_avx512(const KickConsts& q, const KickArra
   return quartic_all<kCoriolis, kStress>(q, k);
 }
 
+// ---------------------------------------------------------------------------------------------
+// The kicks without drag (explicit forces, Coriolis backward Euler): the one Newton step of
+// newton_element<false, kCoriolis> (exact for this linear system), written out over restrict
+// arrays so that it vectorises. The operations per element are newton_element's, in its order
+// (the zero Jacobian terms included: 0 · r is not folded, it is NaN for an infinite r), so
+// both give the same bits; half_kick_newton keeps the per-element form as the reference.
+// (Out of line and per element, this kick took ~70 % of the integrate stage of P1 at 1M.)
+template <bool kCoriolis>
+[[gnu::always_inline]] inline void linear_block(
+    const KickConsts& q, std::size_t nb, const double* __restrict mass,
+    const double* __restrict inertia, const double* __restrict fx, const double* __restrict fy,
+    const double* __restrict fxe, const double* __restrict fye, const double* __restrict torque,
+    const double* __restrict cor, const std::uint8_t* __restrict mobile, double* __restrict vx,
+    double* __restrict vy, double* __restrict omega) {
+  const double inv_tau = q.inv_tau, tau = q.tau;
+#pragma GCC ivdep
+  for (std::size_t j = 0; j < nb; ++j) {
+    const double m = mass[j];
+    const double mt = m * inv_tau;
+    const double bx = mt * vx[j] + (fx[j] + fxe[j]);
+    const double by = mt * vy[j] + (fy[j] + fye[j]);
+    const double mob = mobile[j];
+    double m01 = 0.0, m10 = 0.0;
+    if constexpr (kCoriolis) {
+      const double mf = m * cor[j];
+      m01 -= mf;
+      m10 += mf;
+    }
+    const double inv_det = mob / (mt * mt - m01 * m10);
+    vx[j] = (mt * bx - m01 * by) * inv_det;
+    vy[j] = (mt * by - m10 * bx) * inv_det;
+    omega[j] = mob * (omega[j] + tau * torque[j] / inertia[j]);
+  }
+}
+
+template <bool kCoriolis>
+[[gnu::always_inline]] inline void linear_all(const KickConsts& q, const KickArrays& k) {
+  linear_block<kCoriolis>(q, k.n, k.mass, k.inertia, k.fx, k.fy, k.fx_ext, k.fy_ext, k.torque,
+                          kCoriolis ? k.coriolis : nullptr, k.mobile, k.vx, k.vy, k.omega);
+}
+
+template <bool kCoriolis>
+void linear_baseline(const KickConsts& q, const KickArrays& k) {
+  linear_all<kCoriolis>(q, k);
+}
+template <bool kCoriolis>
+FLOES_KICK_AVX2 void linear_avx2(const KickConsts& q, const KickArrays& k) {
+  linear_all<kCoriolis>(q, k);
+}
+template <bool kCoriolis>
+FLOES_KICK_AVX512 void linear_avx512(const KickConsts& q, const KickArrays& k) {
+  linear_all<kCoriolis>(q, k);
+}
+
+template <bool kCoriolis>
+void linear_at(Isa isa, const KickConsts& q, const KickArrays& k) {
+#if FLOES_HAVE_ISA_CLONES
+  if (isa == Isa::Avx512) return linear_avx512<kCoriolis>(q, k);
+  if (isa == Isa::Avx2) return linear_avx2<kCoriolis>(q, k);
+#endif
+  linear_baseline<kCoriolis>(q, k);
+}
+
 template <bool kCoriolis, bool kStress>
 std::size_t quartic_at(Isa isa, const KickConsts& q, const KickArrays& k) {
 #if FLOES_HAVE_ISA_CLONES
@@ -302,10 +365,10 @@ void half_kick_quartic(KickKind kind, const OceanDragParams& ocean, const KickAr
   std::size_t nf = 0;
   switch (kind) {
     case KickKind::Explicit:
-      newton_all<false, false>(q, a);
+      linear_at<false>(isa, q, a);
       break;
     case KickKind::Coriolis:
-      newton_all<false, true>(q, a);
+      linear_at<true>(isa, q, a);
       break;
     case KickKind::Drag:
       nf = stress ? quartic_at<false, true>(isa, q, a) : quartic_at<false, false>(isa, q, a);

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "forcing/external_forces.hpp"
@@ -232,6 +233,45 @@ TEST(OceanKick, EveryInstructionSetLevelGivesTheSameBits) {
         k.stress_x = k.stress_y = nullptr;
         half_kick_quartic(kind, ocean, k, tau, isa);
         EXPECT_TRUE(same_bits(c.vx, ref.vx) && same_bits(c.vy, ref.vy)) << isa_name(isa);
+      }
+    }
+  }
+}
+
+TEST(OceanKick, TheLinearKicksGiveNewtonsBitsAtEveryLevel) {
+  // The kicks without drag run a vectorised loop (ocean_kick.cpp, linear_block): the same
+  // operations as the per-element Newton step, so the same bits at every level, also for
+  // signed zeros, infinite and NaN forces (0 · inf is NaN in both) and fixed elements.
+  Batch b0 = sweep();
+  b0.add(1.0, 1e6, 0.0, 0.0, 0.0, 0.0, 0.0, -0.0, -0.0, 0.0, true);  // -0 velocity, no force
+  b0.vx.back() = -0.0;
+  b0.vy.back() = -0.0;
+  b0.fx.back() = -0.0;
+  b0.fxe.back() = -0.0;
+  b0.add(1.0, 1e6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.1, 0.2, 1.4e-4, true);
+  b0.fx.back() = std::numeric_limits<double>::infinity();
+  b0.add(1.0, 1e6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.1, 0.2, 0.0, true);
+  b0.fy.back() = std::numeric_limits<double>::quiet_NaN();
+  OceanDragParams ocean;
+  for (KickKind kind : {KickKind::Explicit, KickKind::Coriolis}) {
+    for (double tau : {0.5, 1800.0}) {
+      Batch ref = b0;
+      half_kick_newton(kind, ocean, ref.arrays(0.0), tau);
+      for (Isa isa : levels()) {
+        Batch b = b0;
+        half_kick_quartic(kind, ocean, b.arrays(0.0), tau, isa);
+        EXPECT_TRUE(same_bits(b.vx, ref.vx) && same_bits(b.vy, ref.vy) &&
+                    same_bits(b.omega, ref.omega))
+            << isa_name(isa) << " tau " << tau;
+      }
+      // The analytic answer of the explicit kick: v0 + tau F / m (one rounding of each
+      // operation off), and a fixed element stays at rest.
+      if (kind == KickKind::Explicit) {
+        for (std::size_t i = 0; i + 3 < b0.size(); ++i) {
+          const double ex =
+              b0.mobile[i] ? b0.vx[i] + tau * (b0.fx[i] + b0.fxe[i]) / b0.mass[i] : 0.0;
+          EXPECT_NEAR(ref.vx[i], ex, 1e-13 * (std::fabs(ex) + std::fabs(b0.vx[i])) + 1e-300) << i;
+        }
       }
     }
   }
