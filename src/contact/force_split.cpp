@@ -2,12 +2,15 @@
 
 #include <stdexcept>
 
+#include "contact/window_pack.hpp"
+
 namespace floes {
 
 namespace {
 // v[q] = v[order[q]], through `tmp` (which ends up holding v's old storage).
 template <class T>
 void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& tmp) {
+  window_pack::reserve_growing(tmp, order.size());
   tmp.resize(order.size());
   for (std::size_t q = 0; q < order.size(); ++q) tmp[q] = v[order[q]];
   v.swap(tmp);
@@ -19,9 +22,13 @@ void split_pairs(PairList& p, std::vector<std::uint32_t>& pair_full,
   const std::size_t n = p.size();
   const std::size_t sb = p.shifted_begin < n ? p.shifted_begin : n;
   if (pair_full.size() != n) throw std::logic_error("split_pairs: pair_full is not aligned");
+  // (Every array grows with room to spare: window_pack::reserve_growing.)
+  using window_pack::reserve_growing;
+  reserve_growing(s.late, owned.size());
   s.late.resize(owned.size());
   for (std::size_t k = 0; k < owned.size(); ++k) s.late[k] = owned[k] ? 0 : 1;
   std::vector<std::uint8_t>& ghost = sc.ghost;
+  reserve_growing(ghost, n);
   ghost.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = p.i[k], j = p.j[k];
@@ -32,7 +39,7 @@ void split_pairs(PairList& p, std::vector<std::uint32_t>& pair_full,
   }
   std::vector<std::uint32_t>& order = sc.order;
   order.clear();
-  order.reserve(n);
+  reserve_growing(order, n);
   auto part = [&](std::size_t b, std::size_t e, bool want_ghost) {
     for (std::size_t k = b; k < e; ++k)
       if (static_cast<bool>(ghost[k]) == want_ghost) order.push_back(static_cast<std::uint32_t>(k));
@@ -52,6 +59,7 @@ void split_pairs(PairList& p, std::vector<std::uint32_t>& pair_full,
   permute(pair_full, order, sc.u32);
   // Where each pair's result is found in the ghost pass (in processing order of each pass).
   std::vector<std::int32_t>& source = sc.source;
+  reserve_growing(source, n);
   source.assign(n, 0);
   auto has_late = [&](std::size_t q) { return s.late[p.i[q]] || s.late[p.j[q]]; };
   std::int32_t slot = 0, g = 0;
@@ -64,6 +72,7 @@ void split_pairs(PairList& p, std::vector<std::uint32_t>& pair_full,
   s.kept = static_cast<std::size_t>(slot);
   s.ghost_pairs = static_cast<std::size_t>(g);
   std::vector<std::uint32_t>& pos = sc.pos;
+  reserve_growing(pos, n);
   pos.resize(n);
   for (std::size_t q = 0; q < n; ++q) pos[order[q]] = static_cast<std::uint32_t>(q);
   s.late_terms.clear();

@@ -12,12 +12,22 @@
 
 namespace floes::window_pack {
 
+/// Room for n values in v, with 1/16 to spare when it must grow: the windows' arrays are
+/// refilled at every opening, and the blocks move by a few elements each time; growing to the
+/// exact size reallocated them at every opening that grew a block (fresh pages: a replanning
+/// opening took 0.3 s instead of 0.07 s at 1M elements on 2 ranks).
+template <class T>
+void reserve_growing(std::vector<T>& v, std::size_t n) {
+  if (n > v.capacity()) v.reserve(n + n / 16);
+}
+
 /// dst[k] = src[idx[k]] for every k, copied run by run: a window's element, pair and bond
 /// subsets are long runs of consecutive indices (the owned block), so this is mostly memcpy.
 template <class T>
 void gather(const std::vector<T>& src, const std::vector<std::uint32_t>& idx, std::vector<T>& dst) {
   static_assert(std::is_trivially_copyable_v<T>);
   const std::size_t n = idx.size();
+  reserve_growing(dst, n);
   dst.resize(n);
   const T* s = src.data();
   T* d = dst.data();

@@ -156,9 +156,11 @@ int run_scene(const Config& cfg, const RunOptions& opt) {
       if (model.decomposed()) {
         std::printf(
             "floes: %d MPI ranks (decomposed dynamics: owned elements and ghosts between "
-            "rebuilds), %lld owner changes at %lld neighbor rebuilds and %lld rebalances\n",
+            "rebuilds), %lld owner changes at %lld neighbor rebuilds and %lld rebalances; "
+            "%lld windows opened, %lld of them planned afresh\n",
             model.comm().size(), static_cast<long long>(st.owner_changes),
-            static_cast<long long>(st.neighbor_builds), static_cast<long long>(st.rebalances));
+            static_cast<long long>(st.neighbor_builds), static_cast<long long>(st.rebalances),
+            static_cast<long long>(st.window_opens), static_cast<long long>(st.window_plans));
       } else if (model.split_kicks()) {
         std::printf("floes: %d MPI ranks (replicated state, implicit half kicks in blocks), %lld "
                     "owner changes at %lld neighbor rebuilds\n",

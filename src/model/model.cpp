@@ -23,6 +23,10 @@ namespace floes {
 namespace {
 using StageClock = std::chrono::steady_clock;
 constexpr int kBalanceCheck = 50;  // sub-steps between two balance checks in a window
+// A window reopening without a rebuild keeps the last plan while its blocks' largest share of
+// the current work is within this fraction of the mean: 1 % of a coupling step's dynamics
+// against planning afresh (~0.7 % of P1's 300 sub-steps at 1M elements on 2 ranks).
+constexpr double kReplanSlack = 0.01;
 // Busy seconds a window must have run on every rank before its times steer the blocks: over
 // shorter spans the host's jitter (5-10 % between two 30 ms spans of the same work) drowns a
 // 3 % imbalance.
@@ -570,6 +574,7 @@ void Model::rebuild_neighbors() {
   }
   contact_->on_rebuild(elements_, neighbors_->pairs());
   needs_rebuild_ = false;
+  ++plan_epoch_;  // the last window's plan is stale
   ++stats_.neighbor_builds;
 }
 
@@ -791,6 +796,31 @@ void Model::open_window() {
     for (std::size_t k = 0; k < n; ++k) work[k] *= balance_[k];
   }
   const std::vector<std::size_t> off = weighted_block_offsets(work, nr);
+  // The plan of the last window (blocks, ghosts, halo lists, local pairs and their force
+  // split) still holds when no rebuild, rebalance or restart came since it was made: a window
+  // that reopens at the next coupling step keeps it, unless the blocks it fixes carry more
+  // than kReplanSlack over the mean of the current work (the same decision on every rank:
+  // work and offsets are replicated). Planning again took ~0.05 s of a 0.075 s opening at 1M
+  // elements on 2 ranks.
+  const std::uint64_t bond_version = bonds ? bonds->version() : 0;
+  const std::size_t nbonds = bonds ? bonds->size() : 0;
+  bool keep = w.plan_epoch == plan_epoch_ && rebuild_perm_.empty() && w.owner.size() == n &&
+              w.plan_pairs == fp.size() && w.plan_bonds == nbonds &&
+              w.plan_bond_version == bond_version && w.offsets.size() == off.size();
+  if (keep && off != w.offsets) {
+    double most = 0, all = 0;
+    for (int r = 0; r < nr; ++r) {
+      double wr = 0;
+      for (std::size_t k = w.offsets[r]; k < w.offsets[r + 1]; ++k) wr += work[k];
+      most = std::max(most, wr);
+      all += wr;
+    }
+    keep = most <= (1.0 + kReplanSlack) * all / nr;
+  }
+  if (keep) {
+    reopen_window(work, t_open);
+    return;
+  }
   std::vector<int>& owner = w.owner;
   owner.resize(n);
   for (int r = 0; r < nr; ++r)
@@ -849,8 +879,46 @@ void Model::open_window() {
   const std::size_t nl = w.element_full.size();
   w.own_lo = static_cast<std::size_t>(local_of[off[me]] < 0 ? 0 : local_of[off[me]]);
   w.own_hi = w.own_lo + (off[me + 1] - off[me]);
+  window_pack::reserve_growing(w.owned, nl);
   w.owned.assign(nl, 0);
   for (std::size_t k = w.own_lo; k < w.own_hi; ++k) w.owned[k] = 1;
+  // The full list's pairs with an owned element, in the full order (both parts).
+  PairList& pl = w.pairs;
+  pl.clear();
+  w.pair_full.clear();
+  const bool shifts = fp.has_shifts();
+  for (std::size_t k = 0; k < fp.size(); ++k) {
+    if (k == fp.shifted_begin) pl.shifted_begin = pl.size();
+    if (owner[fp.i[k]] != me && owner[fp.j[k]] != me) continue;
+    pl.i.push_back(static_cast<std::uint32_t>(local_of[fp.i[k]]));
+    pl.j.push_back(static_cast<std::uint32_t>(local_of[fp.j[k]]));
+    if (shifts) {
+      pl.shift_x.push_back(fp.shift_x[k]);
+      pl.shift_y.push_back(fp.shift_y[k]);
+    }
+    w.pair_full.push_back(static_cast<std::uint32_t>(k));
+  }
+  if (fp.shifted_begin >= fp.size()) pl.shifted_begin = pl.size();
+  w.split = contact_->splits_forces();
+  if (w.split && contact_->needs_force_split())
+    split_pairs(pl, w.pair_full, w.owned, w.force_split, w.split_scratch);
+  else
+    w.force_split = ForceSplit{};
+  w.plan_epoch = plan_epoch_;
+  w.plan_pairs = fp.size();
+  w.plan_bonds = nbonds;
+  w.plan_bond_version = bond_version;
+  ++stats_.window_plans;
+  reopen_window(work, t_open);
+  w.plan_seconds = w.open_seconds;
+}
+
+void Model::reopen_window(const std::vector<double>& work, StageClock::time_point t_open) {
+  Window& w = win_;
+  const PairList& fp = neighbors_->pairs();
+  const int nr = comm_.size(), me = comm_.rank();
+  const std::vector<std::size_t>& off = w.offsets;
+  w.owned_forces_done = false;
   // The local store and per-element forcing, copied in the full order.
   ElementStore& e = w.e;
   e.clear();
@@ -871,29 +939,6 @@ void Model::open_window() {
   copy(mobile_, w.mobile);
   copy(tau_ocean_x_, w.tau_ocean_x);
   copy(tau_ocean_y_, w.tau_ocean_y);
-  // The full list's pairs with an owned element, in the full order (both parts).
-  PairList& pl = w.pairs;
-  pl.clear();
-  w.pair_full.clear();
-  const bool shifts = fp.has_shifts();
-  for (std::size_t k = 0; k < fp.size(); ++k) {
-    if (k == fp.shifted_begin) pl.shifted_begin = pl.size();
-    if (owner[fp.i[k]] != me && owner[fp.j[k]] != me) continue;
-    pl.i.push_back(static_cast<std::uint32_t>(local_of[fp.i[k]]));
-    pl.j.push_back(static_cast<std::uint32_t>(local_of[fp.j[k]]));
-    if (shifts) {
-      pl.shift_x.push_back(fp.shift_x[k]);
-      pl.shift_y.push_back(fp.shift_y[k]);
-    }
-    w.pair_full.push_back(static_cast<std::uint32_t>(k));
-  }
-  if (fp.shifted_begin >= fp.size()) pl.shifted_begin = pl.size();
-  w.split = contact_->splits_forces();
-  w.owned_forces_done = false;
-  if (w.split && contact_->needs_force_split())
-    split_pairs(pl, w.pair_full, w.owned, w.force_split, w.split_scratch);
-  else
-    w.force_split = ForceSplit{};
   w.contact = contact_->localize(elements_, fp, w.e, w.pairs, w.view(), w.spare.get());
   w.spare.reset();
   if (!w.contact) throw std::logic_error("Model: the contact model has no decomposed form");
@@ -909,6 +954,7 @@ void Model::open_window() {
   w.slowest_last = -1;
   w.open_seconds = std::chrono::duration<double>(StageClock::now() - t_open).count();
   w.open = true;
+  ++stats_.window_opens;
 }
 
 bool Model::rebalance_pays(int substeps_left) {
@@ -917,7 +963,8 @@ bool Model::rebalance_pays(int substeps_left) {
   const double busy = busy_seconds();
   // Busy time since the window opened: the longer the window, the less the host's jitter
   // weighs against a real imbalance.
-  const std::vector<double> mine = {busy - w.busy_open, w.open_seconds, last_close_seconds_};
+  // (A rebalance plans afresh: its cost is that of the last opening that planned.)
+  const std::vector<double> mine = {busy - w.busy_open, w.plan_seconds, last_close_seconds_};
   const std::vector<double> t = comm_.allgatherv(mine);  // the same values on every rank
   double mx = 0, mn = t.empty() ? 0 : t[0], sum = 0, open = 0;
   double close = t.size() > 2 ? t[2] : 0;

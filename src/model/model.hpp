@@ -3,6 +3,7 @@
 // interval (STYLE rule 1: the model is not the driver — no clock of its own beyond the
 // elapsed model time, no files, no output schedule). Model::advance is the one place that
 // owns the order of one coupling step (ARCHITECTURE "One coupling step", STYLE rule 6).
+#include <chrono>
 #include <cstdint>
 #include <initializer_list>
 #include <memory>
@@ -38,6 +39,11 @@ struct ModelStats {
   // Decomposed dynamics: windows closed and reopened inside a coupling step because the
   // ranks' measured busy times drifted apart (parallel.balance = measured).
   std::int64_t rebalances = 0;
+  // Decomposed dynamics: windows opened, and those of them that planned their blocks, ghosts,
+  // halo lists and local pairs afresh (the others kept the last window's plan: no rebuild,
+  // rebalance or restart since, and its blocks still balanced; model.cpp open_window).
+  std::int64_t window_opens = 0;
+  std::int64_t window_plans = 0;
   std::int64_t elements_created = 0;  // by thermodynamics (frazil), summed over steps
   std::int64_t elements_removed = 0;
   int last_substeps = 0;        // sub-steps of the last coupling step
@@ -165,6 +171,9 @@ class Model {
   void kick_blocks(const KickArrays& all, double tau);
   // Parallel dynamics windows (model.cpp "Decomposed dynamics").
   void open_window();
+  /// The part of open_window that the last window's plan does not fix: the local store, the
+  /// per-element forcing and the local contact model, copied from the full state.
+  void reopen_window(const std::vector<double>& work, std::chrono::steady_clock::time_point t_open);
   void close_window();
   /// Refresh the ghost copies of the listed arrays of the window's store from their owners
   /// (collective); with vmax, also replace *vmax by its maximum over the ranks.
@@ -222,12 +231,18 @@ class Model {
     double work_owned = 0;      // modelled work of the owned block
     double busy_open = 0;       // busy_seconds() when the window opened
     double open_seconds = 0;    // what opening this window took
+    double plan_seconds = 0;    // what the last opening that planned afresh took
+    // What the plan was made for (open_window keeps it while these match).
+    std::uint64_t plan_epoch = 0, plan_bond_version = 0;
+    std::size_t plan_pairs = 0, plan_bonds = 0;
     std::int64_t substeps = 0;  // sub-steps run in this window
     int slowest_last = -1;      // the rank that led at the last balance check, -1: none
     LocalView view() const { return {&element_full, &pair_full, &owned, &local_of}; }
   };
   Window win_;
   bool windowed_ = false;
+  // Advanced by every neighbor rebuild and restart: a window plan of an older epoch is stale.
+  std::uint64_t plan_epoch_ = 1;
   bool measured_balance_ = true;  // parallel.balance
   bool rebalance_always_ = false;
   double last_close_seconds_ = 0;  // what closing the last window took (this rank)

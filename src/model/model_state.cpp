@@ -669,6 +669,7 @@ void Model::restore_state(const StateBundle& s) {
   thermo_->restore(std::move(ts));
   time_ = r.real("model.time");
   needs_rebuild_ = r.integer("model.needs_rebuild") != 0;
+  ++plan_epoch_;  // a window plan made before the restart is stale
   stats_ = st;
   stages_ = std::move(stages);
   // Remap weights and the gridded ice state are functions of the elements: rebuild them as

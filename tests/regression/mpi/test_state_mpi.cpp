@@ -98,7 +98,8 @@ std::map<std::int64_t, int> intact_bonds_by_id(const Model& m) {
 }
 
 void side_by_side(const std::string& scene, const std::vector<std::string>& sets, int steps,
-                  std::int64_t min_owner_changes, std::int64_t min_rebalances = 0) {
+                  std::int64_t min_owner_changes, std::int64_t min_rebalances = 0,
+                  std::int64_t min_plans_kept = 0) {
   const Schema schema = build_schema();
   Config cfg = Config::from_file(schema, scene);
   for (const auto& s : sets) cfg.set_override(s);
@@ -121,14 +122,18 @@ void side_by_side(const std::string& scene, const std::vector<std::string>& sets
   }
   if (world.root()) {
     std::printf(
-        "%s: %d steps, %lld owner changes, %lld rebalances, %zu element bond counts compared, "
-        "%zu elements\n",
-        scene.c_str(), steps, static_cast<long long>(par.stats().owner_changes),
-        static_cast<long long>(par.stats().rebalances), bonds_checked, par.elements().size());
+        "%s: %d steps, %lld rebuilds, %lld owner changes, %lld rebalances, %lld windows (%lld "
+        "planned), %zu element bond counts compared, %zu elements\n",
+        scene.c_str(), steps, static_cast<long long>(par.stats().neighbor_builds),
+        static_cast<long long>(par.stats().owner_changes),
+        static_cast<long long>(par.stats().rebalances),
+        static_cast<long long>(par.stats().window_opens),
+        static_cast<long long>(par.stats().window_plans), bonds_checked, par.elements().size());
   }
   if (world.parallel()) {
     EXPECT_GE(par.stats().owner_changes, min_owner_changes);
     EXPECT_GE(par.stats().rebalances, min_rebalances);
+    EXPECT_GE(par.stats().window_opens - par.stats().window_plans, min_plans_kept);
   }
 }
 
@@ -164,6 +169,26 @@ TEST(StateMpi, RebalanceMidStep) {
                {"packing.radius=20 km", "run.coupling_interval=30 min", "dynamics.max_substep=5 s",
                 "dynamics.skin_fraction=0.02"},
                6, 40, 30);
+}
+
+TEST(StateMpi, WindowPlanKeptAcrossCouplingSteps) {
+  // A skin wide enough for the list to outlast several coupling steps: the window reopening
+  // at the next step keeps the last one's blocks, ghosts, halo lists and local pairs
+  // (model.cpp open_window) while bonds break and ice ridges; the state is compared after
+  // every coupling step, and windows opened with a kept plan are counted (the cost model's
+  // blocks: measured timings on oversubscribed ranks move the blocks past the 1 % slack).
+  // Bonded: 12 steps, 1 rebuild, 13 windows of which 8 (2 ranks) or 9 (4 ranks) planned, as
+  // bonds broke. Then the hooke sheet (springs carried by the full model between windows): 1
+  // of 13 planned.
+  side_by_side(FLOES_SOURCE_DIR "/configs/default.yaml",
+               {"packing.radius=20 km", "run.coupling_interval=5 min", "dynamics.skin_fraction=0.5",
+                "parallel.balance=model"},
+               12, 0, 0, 3);
+  side_by_side(FLOES_SOURCE_DIR "/configs/default.yaml",
+               {"packing.radius=20 km", "run.coupling_interval=5 min", "dynamics.skin_fraction=0.5",
+                "parallel.balance=model", "contact.model=hooke", "dynamics.ocean_drag=false",
+                "contact.hooke.kn=1e7", "dynamics.max_substep=0.5"},
+               12, 0, 0, 10);
 }
 
 TEST(StateMpi, ReplicatedDynamics) {
