@@ -270,7 +270,8 @@ FLOES_KICK_AVX512 std::size_t quartic_avx512(const KickConsts& q, const KickArra
 // arrays so that it vectorises. The operations per element are newton_element's, in its order
 // (the zero Jacobian terms included: 0 · r is not folded, it is NaN for an infinite r), so
 // both give the same bits; half_kick_newton keeps the per-element form as the reference.
-// (Out of line and per element, this kick took ~70 % of the integrate stage of P1 at 1M.)
+// (Out of line and per element, this kick took ~70 % of the integrate stage of P1 at 1M by
+// perf; as a loop the stage is 20-30 % shorter, the kick now running at memory speed.)
 template <bool kCoriolis>
 [[gnu::always_inline]] inline void linear_block(
     const KickConsts& q, std::size_t nb, const double* __restrict mass,

@@ -1068,8 +1068,12 @@ void Model::close_window() {
   if (w.contact->changes_footprints())
     for (Field f : {Field::Radius, Field::IceArea, Field::Mass, Field::Inertia})
       put(w.e.field(f), elements_.field(f));
-  put(w.tau_ocean_x, tau_ocean_x_);
-  put(w.tau_ocean_y, tau_ocean_y_);
+  // The sub-step ocean stress: only drag kicks add to it (else it stays the zeros that
+  // run_dynamics set, in the window and in the full arrays alike).
+  if (kick_kind_ == KickKind::Drag || kick_kind_ == KickKind::DragCoriolis) {
+    put(w.tau_ocean_x, tau_ocean_x_);
+    put(w.tau_ocean_y, tau_ocean_y_);
+  }
   comm_.allgather_blocks(full, w.offsets);
   // 2. The per-pair and per-bond state each rank is canonical for, into the full model.
   // (In buffers kept between windows and sized in the set-up: at 1M elements they hold tens
