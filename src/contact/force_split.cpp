@@ -10,8 +10,7 @@ namespace {
 // v[q] = v[order[q]], through `tmp` (which ends up holding v's old storage).
 template <class T>
 void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& tmp) {
-  window_pack::reserve_growing(tmp, order.size());
-  tmp.resize(order.size());
+  window_pack::resize_growing(tmp, order.size());
   for (std::size_t q = 0; q < order.size(); ++q) tmp[q] = v[order[q]];
   v.swap(tmp);
 }
@@ -23,13 +22,11 @@ void split_pairs(PairList& p, std::vector<std::uint32_t>& pair_full,
   const std::size_t sb = p.shifted_begin < n ? p.shifted_begin : n;
   if (pair_full.size() != n) throw std::logic_error("split_pairs: pair_full is not aligned");
   // (Every array grows with room to spare: window_pack::reserve_growing.)
-  using window_pack::reserve_growing;
-  reserve_growing(s.late, owned.size());
-  s.late.resize(owned.size());
+  using window_pack::reserve_growing, window_pack::resize_growing;
+  resize_growing(s.late, owned.size());
   for (std::size_t k = 0; k < owned.size(); ++k) s.late[k] = owned[k] ? 0 : 1;
   std::vector<std::uint8_t>& ghost = sc.ghost;
-  reserve_growing(ghost, n);
-  ghost.resize(n);
+  resize_growing(ghost, n);
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = p.i[k], j = p.j[k];
     if (!owned[i] && !owned[j])
@@ -72,8 +69,7 @@ void split_pairs(PairList& p, std::vector<std::uint32_t>& pair_full,
   s.kept = static_cast<std::size_t>(slot);
   s.ghost_pairs = static_cast<std::size_t>(g);
   std::vector<std::uint32_t>& pos = sc.pos;
-  reserve_growing(pos, n);
-  pos.resize(n);
+  resize_growing(pos, n);
   for (std::size_t q = 0; q < n; ++q) pos[order[q]] = static_cast<std::uint32_t>(q);
   s.late_terms.clear();
   for (std::size_t k = 0; k < n; ++k) {

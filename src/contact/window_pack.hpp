@@ -20,6 +20,12 @@ template <class T>
 void reserve_growing(std::vector<T>& v, std::size_t n) {
   if (n > v.capacity()) v.reserve(n + n / 16);
 }
+/// v.resize(n) through reserve_growing.
+template <class T>
+void resize_growing(std::vector<T>& v, std::size_t n) {
+  reserve_growing(v, n);
+  v.resize(n);
+}
 
 /// dst[k] = src[idx[k]] for every k, copied run by run: a window's element, pair and bond
 /// subsets are long runs of consecutive indices (the owned block), so this is mostly memcpy.
@@ -27,8 +33,7 @@ template <class T>
 void gather(const std::vector<T>& src, const std::vector<std::uint32_t>& idx, std::vector<T>& dst) {
   static_assert(std::is_trivially_copyable_v<T>);
   const std::size_t n = idx.size();
-  reserve_growing(dst, n);
-  dst.resize(n);
+  resize_growing(dst, n);
   const T* s = src.data();
   T* d = dst.data();
   const std::uint32_t* p = idx.data();

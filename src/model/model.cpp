@@ -615,7 +615,7 @@ void Model::run_dynamics(double dt_couple) {
 
   tau_ocean_x_.assign(n, 0.0);
   tau_ocean_y_.assign(n, 0.0);
-  const bool drag = kick_kind_ == KickKind::Drag || kick_kind_ == KickKind::DragCoriolis;
+  const bool drag = drag_kicks();
   auto t = StageClock::now();
   if (windowed_ && !needs_rebuild_) open_window();  // else the first rebuild opens it
   lap(t, times_.neighbors);
@@ -818,7 +818,7 @@ void Model::open_window() {
     keep = most <= (1.0 + kReplanSlack) * all / nr;
   }
   if (keep) {
-    reopen_window(work, t_open);
+    reopen_window(t_open);
     return;
   }
   std::vector<int>& owner = w.owner;
@@ -909,12 +909,13 @@ void Model::open_window() {
   w.plan_bonds = nbonds;
   w.plan_bond_version = bond_version;
   ++stats_.window_plans;
-  reopen_window(work, t_open);
+  reopen_window(t_open);
   w.plan_seconds = w.open_seconds;
 }
 
-void Model::reopen_window(const std::vector<double>& work, StageClock::time_point t_open) {
+void Model::reopen_window(StageClock::time_point t_open) {
   Window& w = win_;
+  const std::vector<double>& work = w.work;
   const PairList& fp = neighbors_->pairs();
   const int nr = comm_.size(), me = comm_.rank();
   const std::vector<std::size_t>& off = w.offsets;
@@ -937,8 +938,10 @@ void Model::reopen_window(const std::vector<double>& work, StageClock::time_poin
   copy(fext_y_, w.fext_y);
   copy(coriolis_, w.coriolis);
   copy(mobile_, w.mobile);
-  copy(tau_ocean_x_, w.tau_ocean_x);
-  copy(tau_ocean_y_, w.tau_ocean_y);
+  if (drag_kicks()) {  // else the sub-step ocean stress stays zero (and is not gathered back)
+    copy(tau_ocean_x_, w.tau_ocean_x);
+    copy(tau_ocean_y_, w.tau_ocean_y);
+  }
   w.contact = contact_->localize(elements_, fp, w.e, w.pairs, w.view(), w.spare.get());
   w.spare.reset();
   if (!w.contact) throw std::logic_error("Model: the contact model has no decomposed form");
@@ -1070,7 +1073,7 @@ void Model::close_window() {
       put(w.e.field(f), elements_.field(f));
   // The sub-step ocean stress: only drag kicks add to it (else it stays the zeros that
   // run_dynamics set, in the window and in the full arrays alike).
-  if (kick_kind_ == KickKind::Drag || kick_kind_ == KickKind::DragCoriolis) {
+  if (drag_kicks()) {
     put(w.tau_ocean_x, tau_ocean_x_);
     put(w.tau_ocean_y, tau_ocean_y_);
   }

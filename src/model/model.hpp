@@ -103,9 +103,11 @@ class Model {
   /// (a Newton solve per element). Explicit and Coriolis-only kicks cost a few flops per
   /// element, less than the gather they would need: every rank then does the whole sub-step
   /// and the ranks do not communicate during the dynamics at all.
-  bool split_kicks() const {
-    return comm_.parallel() && !windowed_ &&
-           (kick_kind_ == KickKind::Drag || kick_kind_ == KickKind::DragCoriolis);
+  bool split_kicks() const { return comm_.parallel() && !windowed_ && drag_kicks(); }
+  /// True when the half kicks solve the implicit ocean drag (and so add the sub-step ocean
+  /// stress); explicit and Coriolis-only kicks leave that stress zero.
+  bool drag_kicks() const {
+    return kick_kind_ == KickKind::Drag || kick_kind_ == KickKind::DragCoriolis;
   }
   /// True when the dynamics runs decomposed (parallel.dynamics = decomposed on several ranks,
   /// with a hooke or hopkins contact model and no walls): between two neighbor rebuilds each
@@ -173,7 +175,8 @@ class Model {
   void open_window();
   /// The part of open_window that the last window's plan does not fix: the local store, the
   /// per-element forcing and the local contact model, copied from the full state.
-  void reopen_window(const std::vector<double>& work, std::chrono::steady_clock::time_point t_open);
+  /// (The blocks' work is the window's `work`, as open_window computed it.)
+  void reopen_window(std::chrono::steady_clock::time_point t_open);
   void close_window();
   /// Refresh the ghost copies of the listed arrays of the window's store from their owners
   /// (collective); with vmax, also replace *vmax by its maximum over the ranks.
