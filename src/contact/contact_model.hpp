@@ -52,6 +52,9 @@ class ContactModel {
   /// found.
   virtual void after_substep(ElementStore& elements, const PairList& pairs, const Domain& domain,
                              double dt) {}
+  /// Whether after_substep does anything. false: the Model may run the second half kick of a
+  /// sub-step together with the first half kick of the next (integrator.hpp kick_kick_drift).
+  virtual bool acts_after_substep() const { return true; }
 
   // ---- parallel dynamics windows (model.cpp). Between two synchronisations each rank runs
   // the sub-steps of its owned elements on a local copy of this model; at the end of the

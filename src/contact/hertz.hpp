@@ -52,6 +52,7 @@ class HertzContact final : public ContactModel {
   void add_forces(ElementStore& elements, const PairList& pairs, const Domain& domain,
                   double dt) override;
   double max_stiffness(const ElementStore& elements) const override;
+  bool acts_after_substep() const override { return false; }
 
   /// Per-pair springs (aligned with the pair list) and the stiffness bound, for an exact restart.
   struct State {

@@ -142,6 +142,7 @@ class HookeContact : public ContactModel {
   /// The two-pass forces of a window (force_split.hpp).
   bool splits_forces() const override { return true; }
   bool changes_footprints() const override { return false; }
+  bool acts_after_substep() const override { return false; }
   void add_forces_owned(ElementStore& elements, const PairList& pairs, const ForceSplit& split,
                         const Domain& domain, double dt) override;
   void add_forces_ghost(ElementStore& elements, const PairList& pairs, const ForceSplit& split,

@@ -1,9 +1,12 @@
 #include "model/integrator.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+
+#include "neighbors/isa.hpp"
 
 namespace floes {
 
@@ -133,27 +136,72 @@ double drift(ElementStore& e, const Domain& d, double dt) {
   return drift_range(e, 0, e.size(), dt);
 }
 
-double drift_range(ElementStore& e, std::size_t begin, std::size_t end, double dt) {
-  // Mobility from the kind array (no inverse masses needed for a drift).
-  double* __restrict x = e.x.data();
-  double* __restrict y = e.y.data();
-  double* __restrict th = e.theta.data();
-  const double* __restrict vx = e.vx.data();
-  const double* __restrict vy = e.vy.data();
-  const double* __restrict om = e.omega.data();
-  const std::uint8_t* __restrict kind = e.kind.data();
+namespace {
+
+// The drift loop of drift_range at each instruction-set level (neighbors/isa.hpp; no FMA
+// contraction in this file, so every level gives the same bits). The largest |v|² is taken
+// over the bit patterns: s2 = u² + v² is +0 or more, or NaN, and the bits of such doubles,
+// read as unsigned integers, order like their values, with every NaN (of either sign) above
+// all of them. An integer maximum vectorises where the select chain of a floating-point one
+// (kept NaN-sticky) ran scalar at ~4 ns per element, as long as the two half kicks.
+[[gnu::always_inline]] inline std::uint64_t drift_body(
+    double* __restrict x, double* __restrict y, double* __restrict th, const double* __restrict vx,
+    const double* __restrict vy, const double* __restrict om, const std::uint8_t* __restrict kind,
+    std::size_t n, double dt) {
   const std::uint8_t mobile = static_cast<std::uint8_t>(ElementKind::Mobile);
-  double v2max = 0.0;
-  for (std::size_t k = begin; k < end; ++k) {
+  std::uint64_t most = 0;
+  for (std::size_t k = 0; k < n; ++k) {
     const double m = kind[k] == mobile ? 1.0 : 0.0;
     const double u = m * vx[k], v = m * vy[k];
     x[k] += dt * u;
     y[k] += dt * v;
     th[k] += dt * m * om[k];
-    const double s2 = u * u + v * v;
-    v2max = (s2 > v2max || s2 != s2) ? s2 : v2max;  // a NaN speed stays NaN: callers see it
+    const std::uint64_t s2 = std::bit_cast<std::uint64_t>(u * u + v * v);
+    most = s2 > most ? s2 : most;
   }
-  return dt * std::sqrt(v2max);
+  return most;
+}
+
+using DriftFn = std::uint64_t (*)(double*, double*, double*, const double*, const double*,
+                                  const double*, const std::uint8_t*, std::size_t, double);
+std::uint64_t drift_baseline(double* x, double* y, double* th, const double* vx, const double* vy,
+                             const double* om, const std::uint8_t* kind, std::size_t n, double dt) {
+  return drift_body(x, y, th, vx, vy, om, kind, n, dt);
+}
+FLOES_TARGET_AVX2 std::uint64_t drift_avx2(double* x, double* y, double* th, const double* vx,
+                                           const double* vy, const double* om,
+                                           const std::uint8_t* kind, std::size_t n, double dt) {
+  return drift_body(x, y, th, vx, vy, om, kind, n, dt);
+}
+FLOES_TARGET_AVX512 std::uint64_t drift_avx512(double* x, double* y, double* th, const double* vx,
+                                               const double* vy, const double* om,
+                                               const std::uint8_t* kind, std::size_t n, double dt) {
+  return drift_body(x, y, th, vx, vy, om, kind, n, dt);
+}
+
+DriftFn drift_fn() {
+  static const DriftFn fn = [] {
+    switch (cpu_isa()) {
+      case Isa::Avx512:
+        return &drift_avx512;
+      case Isa::Avx2:
+        return &drift_avx2;
+      default:
+        return &drift_baseline;
+    }
+  }();
+  return fn;
+}
+
+}  // namespace
+
+double drift_range(ElementStore& e, std::size_t begin, std::size_t end, double dt) {
+  // Mobility from the kind array (no inverse masses needed for a drift).
+  if (end <= begin) return 0.0;
+  const std::uint64_t most = drift_fn()(
+      e.x.data() + begin, e.y.data() + begin, e.theta.data() + begin, e.vx.data() + begin,
+      e.vy.data() + begin, e.omega.data() + begin, e.kind.data() + begin, end - begin, dt);
+  return dt * std::sqrt(std::bit_cast<double>(most));  // NaN when a speed was NaN
 }
 
 double kick_drift(ElementStore& e, const InverseMass& inv, const Domain& d, double dt_kick,
@@ -163,6 +211,49 @@ double kick_drift(ElementStore& e, const InverseMass& inv, const Domain& d, doub
       inv.all_mobile ? kick_drift_loop<true, false>(e, inv, 0, e.size(), dt_kick, dt_drift)
                      : kick_drift_loop<true, true>(e, inv, 0, e.size(), dt_kick, dt_drift);
   return dt_drift * std::sqrt(v2);
+}
+
+KickArrays kick_arrays_of(ElementStore& e, std::vector<double>& fext_x, std::vector<double>& fext_y,
+                          std::vector<double>& uw, std::vector<double>& vw,
+                          std::vector<double>& coriolis, std::vector<std::uint8_t>& mobile) {
+  KickArrays k;
+  k.n = e.size();
+  k.mass = e.mass.data();
+  k.inertia = e.inertia.data();
+  k.area = e.ice_area.data();
+  k.fx = e.fx.data();
+  k.fy = e.fy.data();
+  k.fx_ext = fext_x.data();
+  k.fy_ext = fext_y.data();
+  k.torque = e.torque.data();
+  k.uw = uw.data();
+  k.vw = vw.data();
+  k.coriolis = coriolis.data();
+  k.mobile = mobile.data();
+  k.vx = e.vx.data();
+  k.vy = e.vy.data();
+  k.omega = e.omega.data();
+  return k;
+}
+
+double kick_kick_drift(KickKind kind, const OceanDragParams& ocean, const KickArrays& k,
+                       ElementStore& e, std::size_t begin, double tau, double dt) {
+  if (kind == KickKind::Drag || kind == KickKind::DragCoriolis || k.stress_x)
+    throw std::logic_error("kick_kick_drift: only for kicks without drag");
+  // 256 elements: the ~14 arrays of a block (28 KB) stay in L1 between the three sweeps.
+  constexpr std::size_t kBlock = 256;
+  double moved = 0.0;
+  for (std::size_t b0 = 0; b0 < k.n; b0 += kBlock) {
+    const std::size_t nb = std::min(kBlock, k.n - b0);
+    const KickArrays b = k.slice(b0, nb);
+    half_kick(kind, ocean, b, tau);
+    half_kick(kind, ocean, b, tau);
+    // dt · sqrt(.) is monotone, so the largest block value is drift_range's over the whole
+    // range; a NaN (an unstable step) is kept, as drift_range keeps it.
+    const double m = drift_range(e, begin + b0, begin + b0 + nb, dt);
+    moved = (m > moved || m != m) ? m : moved;
+  }
+  return moved;
 }
 
 void wrap_positions(ElementStore& e, const Domain& d) {

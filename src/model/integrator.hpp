@@ -15,6 +15,7 @@
 
 #include "core/domain.hpp"
 #include "elements/element_store.hpp"
+#include "forcing/external_forces.hpp"
 
 namespace floes {
 
@@ -40,6 +41,22 @@ double drift(ElementStore& elements, const Domain& domain, double dt);
 /// The same for elements [begin, end) only (a rank's owned elements in a parallel window).
 double drift_range(ElementStore& elements, std::size_t begin, std::size_t end, double dt);
 double drift(ElementStore& elements, const InverseMass& inv, const Domain& domain, double dt);
+
+/// The half kick's arrays (forcing/external_forces.hpp) over all of store e and the
+/// per-element forcing arrays of the same length (external force, ocean current, Coriolis
+/// parameter, mobility); without the optional sub-step ocean stress.
+KickArrays kick_arrays_of(ElementStore& e, std::vector<double>& fext_x, std::vector<double>& fext_y,
+                          std::vector<double>& uw, std::vector<double>& vw,
+                          std::vector<double>& coriolis, std::vector<std::uint8_t>& mobile);
+
+/// The second half kick of one sub-step, the first half kick of the next (the same forces)
+/// and the next drift, of elements [begin, begin + k.n) of e, whose kick arrays k are: bit for
+/// bit half_kick twice, then drift_range (each element sees the same operations in the same
+/// order). The sweep runs in blocks of a few hundred elements, so that the second kick and
+/// the drift find the arrays in L1 cache: one pass over memory instead of three. Only for the
+/// kicks with nothing between the two: no drag (k.stress_x unset) and no plastic pass.
+double kick_kick_drift(KickKind kind, const OceanDragParams& ocean, const KickArrays& k,
+                       ElementStore& e, std::size_t begin, double tau, double dt);
 
 /// Map every position into the domain along its periodic directions (invalidates the image
 /// shifts of a pair list built before: rebuild after calling this).

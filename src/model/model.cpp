@@ -616,6 +616,11 @@ void Model::run_dynamics(double dt_couple) {
   tau_ocean_x_.assign(n, 0.0);
   tau_ocean_y_.assign(n, 0.0);
   const bool drag = drag_kicks();
+  // Without drag and without a plastic pass nothing happens between the second half kick of
+  // a sub-step and the first of the next: both then run with the next drift in one sweep
+  // (kick_kick_drift, the same bits). kick_pending: the last sub-step's second kick is due.
+  const bool fuse = !drag && !split_kicks() && !(contact_ && contact_->acts_after_substep());
+  bool kick_pending = false;
   auto t = StageClock::now();
   if (windowed_ && !needs_rebuild_) open_window();  // else the first rebuild opens it
   lap(t, times_.neighbors);
@@ -623,8 +628,13 @@ void Model::run_dynamics(double dt_couple) {
     double moved;
     if (win_.open) {
       // Decomposed: this rank's owned elements, then their ghosts from their owners.
-      half_kick(kick_kind_, ocean_, kick_arrays(), 0.5 * dt);
-      moved = drift_range(win_.e, win_.own_lo, win_.own_hi, dt);
+      if (kick_pending) {
+        moved =
+            kick_kick_drift(kick_kind_, ocean_, kick_arrays(), win_.e, win_.own_lo, 0.5 * dt, dt);
+      } else {
+        half_kick(kick_kind_, ocean_, kick_arrays(), 0.5 * dt);
+        moved = drift_range(win_.e, win_.own_lo, win_.own_hi, dt);
+      }
       // Ghost positions and velocities, what the contact model deferred from the last
       // sub-step (ridged footprints), and the largest step of all ranks: one message.
       halo_post(win_.halo_fields, &moved);
@@ -639,11 +649,16 @@ void Model::run_dynamics(double dt_couple) {
       halo_wait(win_.halo_fields, &moved);
       win_.contact->after_halo(win_.e, win_.pairs);
     } else {
-      kick_blocks(kick_arrays(), 0.5 * dt);
-      gather_velocities();  // the drift and the forces read every element's velocity
-      moved = drift(elements_, domain_, dt);
+      if (kick_pending) {
+        moved = kick_kick_drift(kick_kind_, ocean_, kick_arrays(), elements_, 0, 0.5 * dt, dt);
+      } else {
+        kick_blocks(kick_arrays(), 0.5 * dt);
+        gather_velocities();  // the drift and the forces read every element's velocity
+        moved = drift(elements_, domain_, dt);
+      }
       if (!walls_.empty()) move_walls(walls_, dt);
     }
+    kick_pending = false;
     // Instability guard inside the step: drift returns dt · max |v| (a NaN speed makes it
     // NaN, which fails the test too). In a window every rank sees the same maximum.
     bool forces_done = false;
@@ -684,7 +699,9 @@ void Model::run_dynamics(double dt_couple) {
       second.stress_y = win_.open ? win_.tau_ocean_y.data() + win_.own_lo : tau_ocean_y_.data();
       second.stress_weight = 1.0 / nsub;
     }
-    if (win_.open)
+    if (fuse && s + 1 < nsub)
+      kick_pending = true;  // with the next sub-step's first
+    else if (win_.open)
       half_kick(kick_kind_, ocean_, second, 0.5 * dt);
     else
       kick_blocks(second, 0.5 * dt);
@@ -697,6 +714,10 @@ void Model::run_dynamics(double dt_couple) {
     if (win_.open) {
       ++win_.substeps;
       if (win_.substeps % kBalanceCheck == 0 && rebalance_pays(nsub - s - 1)) {
+        if (kick_pending) {  // the state the close gathers is that of the end of the sub-step
+          half_kick(kick_kind_, ocean_, second, 0.5 * dt);
+          kick_pending = false;
+        }
         close_window();              // learns the measured balance
         rebuild_perm_.assign(n, 0);  // same order: count the owner changes of the new blocks
         std::iota(rebuild_perm_.begin(), rebuild_perm_.end(), std::size_t{0});
@@ -736,30 +757,6 @@ void Model::run_dynamics(double dt_couple) {
 // end of the coupling step) the window closes: the owned blocks are gathered, the canonical
 // per-pair and per-bond state goes back into the full contact model, and every rank holds
 // the whole state again (thermodynamics, remap, output and restarts see the serial state).
-
-KickArrays Model::kick_arrays_of(ElementStore& e, std::vector<double>& fext_x,
-                                 std::vector<double>& fext_y, std::vector<double>& uw,
-                                 std::vector<double>& vw, std::vector<double>& coriolis,
-                                 std::vector<std::uint8_t>& mobile) {
-  KickArrays k;
-  k.n = e.size();
-  k.mass = e.mass.data();
-  k.inertia = e.inertia.data();
-  k.area = e.ice_area.data();
-  k.fx = e.fx.data();
-  k.fy = e.fy.data();
-  k.fx_ext = fext_x.data();
-  k.fy_ext = fext_y.data();
-  k.torque = e.torque.data();
-  k.uw = uw.data();
-  k.vw = vw.data();
-  k.coriolis = coriolis.data();
-  k.mobile = mobile.data();
-  k.vx = e.vx.data();
-  k.vy = e.vy.data();
-  k.omega = e.omega.data();
-  return k;
-}
 
 KickArrays Model::window_kick_arrays() {
   Window& w = win_;

@@ -185,11 +185,6 @@ class Model {
   /// the ghosts' values and the maximum.
   void halo_post(const std::vector<std::vector<double>*>& arrays, const double* vmax);
   void halo_wait(const std::vector<std::vector<double>*>& arrays, double* vmax);
-  /// The kick's arrays over all of store e and its per-element forcing arrays.
-  static KickArrays kick_arrays_of(ElementStore& e, std::vector<double>& fext_x,
-                                   std::vector<double>& fext_y, std::vector<double>& uw,
-                                   std::vector<double>& vw, std::vector<double>& coriolis,
-                                   std::vector<std::uint8_t>& mobile);
   /// Those of the window's owned elements.
   KickArrays window_kick_arrays();
   /// The window's owned pass of the two-pass forces (clears the forces first).
