@@ -140,9 +140,11 @@ void ElementStore::update_radius_from_area() {
 }
 
 void ElementStore::clear_forces() {
-  std::fill(fx.begin(), fx.end(), 0.0);
-  std::fill(fy.begin(), fy.end(), 0.0);
-  std::fill(torque.begin(), torque.end(), 0.0);
+  clear_forces(0, size());
+}
+
+void ElementStore::clear_forces(std::size_t begin, std::size_t end) {
+  for (auto* f : {&fx, &fy, &torque}) std::fill(f->begin() + begin, f->begin() + end, 0.0);
 }
 
 }  // namespace floes

@@ -84,6 +84,8 @@ class ElementStore {
 
   /// Set the accumulated forces and torques to zero.
   void clear_forces();
+  /// The same for elements [begin, end) only.
+  void clear_forces(std::size_t begin, std::size_t end);
 
  private:
   MassParams mass_params_;

@@ -240,7 +240,7 @@ double kick_kick_drift(KickKind kind, const OceanDragParams& ocean, const KickAr
                        ElementStore& e, std::size_t begin, double tau, double dt) {
   if (kind == KickKind::Drag || kind == KickKind::DragCoriolis || k.stress_x)
     throw std::logic_error("kick_kick_drift: only for kicks without drag");
-  // 256 elements: the ~14 arrays of a block (28 KB) stay in L1 between the three sweeps.
+  // 256 elements: the ~14 arrays of a block (28 KB) stay in L1 between the sweeps.
   constexpr std::size_t kBlock = 256;
   double moved = 0.0;
   for (std::size_t b0 = 0; b0 < k.n; b0 += kBlock) {
@@ -248,6 +248,7 @@ double kick_kick_drift(KickKind kind, const OceanDragParams& ocean, const KickAr
     const KickArrays b = k.slice(b0, nb);
     half_kick(kind, ocean, b, tau);
     half_kick(kind, ocean, b, tau);
+    e.clear_forces(begin + b0, begin + b0 + nb);  // read by the kicks: in cache
     // dt · sqrt(.) is monotone, so the largest block value is drift_range's over the whole
     // range; a NaN (an unstable step) is kept, as drift_range keeps it.
     const double m = drift_range(e, begin + b0, begin + b0 + nb, dt);

@@ -52,9 +52,11 @@ KickArrays kick_arrays_of(ElementStore& e, std::vector<double>& fext_x, std::vec
 /// The second half kick of one sub-step, the first half kick of the next (the same forces)
 /// and the next drift, of elements [begin, begin + k.n) of e, whose kick arrays k are: bit for
 /// bit half_kick twice, then drift_range (each element sees the same operations in the same
-/// order). The sweep runs in blocks of a few hundred elements, so that the second kick and
-/// the drift find the arrays in L1 cache: one pass over memory instead of three. Only for the
-/// kicks with nothing between the two: no drag (k.stress_x unset) and no plastic pass.
+/// order), then the forces and torques of those elements set to zero for the next force
+/// pass. The sweep runs in blocks of a few hundred elements, so that the second kick, the
+/// drift and the clearing find the arrays in L1 cache: one pass over memory instead of four.
+/// Only for the kicks with nothing between the two: no drag (k.stress_x unset) and no plastic
+/// pass.
 double kick_kick_drift(KickKind kind, const OceanDragParams& ocean, const KickArrays& k,
                        ElementStore& e, std::size_t begin, double tau, double dt);
 

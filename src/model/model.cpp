@@ -578,8 +578,19 @@ void Model::rebuild_neighbors() {
   ++stats_.neighbor_builds;
 }
 
+void Model::clear_forces_for_pass() {
+  ElementStore& e = win_.open ? win_.e : elements_;
+  if (!forces_zeroed_) {
+    e.clear_forces();
+  } else if (win_.open) {  // the ghosts
+    e.clear_forces(0, win_.own_lo);
+    e.clear_forces(win_.own_hi, e.size());
+  }
+  forces_zeroed_ = false;
+}
+
 void Model::owned_pair_forces(double dt) {
-  win_.e.clear_forces();
+  clear_forces_for_pass();
   win_.contact->add_forces_owned(win_.e, win_.pairs, win_.force_split, domain_, dt);
   win_.owned_forces_done = true;
 }
@@ -591,12 +602,11 @@ void Model::compute_forces(double dt) {
     win_.owned_forces_done = false;
     return;
   }
+  clear_forces_for_pass();
   if (win_.open) {
-    win_.e.clear_forces();
     win_.contact->add_forces(win_.e, win_.pairs, domain_, dt);
     return;
   }
-  elements_.clear_forces();
   if (contact_) contact_->add_forces(elements_, neighbors_->pairs(), domain_, dt);
   if (!walls_.empty()) add_wall_forces(walls_, wall_params_, elements_);
 }
@@ -631,6 +641,7 @@ void Model::run_dynamics(double dt_couple) {
       if (kick_pending) {
         moved =
             kick_kick_drift(kick_kind_, ocean_, kick_arrays(), win_.e, win_.own_lo, 0.5 * dt, dt);
+        forces_zeroed_ = true;
       } else {
         half_kick(kick_kind_, ocean_, kick_arrays(), 0.5 * dt);
         moved = drift_range(win_.e, win_.own_lo, win_.own_hi, dt);
@@ -651,6 +662,7 @@ void Model::run_dynamics(double dt_couple) {
     } else {
       if (kick_pending) {
         moved = kick_kick_drift(kick_kind_, ocean_, kick_arrays(), elements_, 0, 0.5 * dt, dt);
+        forces_zeroed_ = true;
       } else {
         kick_blocks(kick_arrays(), 0.5 * dt);
         gather_velocities();  // the drift and the forces read every element's velocity
@@ -912,6 +924,7 @@ void Model::open_window() {
 
 void Model::reopen_window(StageClock::time_point t_open) {
   Window& w = win_;
+  forces_zeroed_ = false;
   const std::vector<double>& work = w.work;
   const PairList& fp = neighbors_->pairs();
   const int nr = comm_.size(), me = comm_.rank();
@@ -1047,6 +1060,7 @@ void Model::halo_wait(const std::vector<std::vector<double>*>& arrays, double* v
 void Model::close_window() {
   Window& w = win_;
   if (!w.open) return;
+  forces_zeroed_ = false;  // the owned forces are gathered as they are
   const auto t_close = StageClock::now();
   // 0. What the contact model deferred from the last sub-step reaches the ghosts (the
   // canonical state of a pair with a ghost may depend on it).

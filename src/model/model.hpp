@@ -189,9 +189,15 @@ class Model {
   KickArrays window_kick_arrays();
   /// The window's owned pass of the two-pass forces (clears the forces first).
   void owned_pair_forces(double dt);
+  /// Zero the forces and torques before a force pass: of the window's store when it is open,
+  /// else of every element; only those kick_kick_drift has not zeroed (forces_zeroed_).
+  void clear_forces_for_pass();
   void gather_ocean_stress();
   void gather_velocities();
 
+  // kick_kick_drift zeroed the forces of the owned elements of the open window (of every
+  // element when none is open) since the last force pass; an opening or close resets it.
+  bool forces_zeroed_ = false;
   Comm comm_;
   // A rank's part of the dynamics between two neighbor rebuilds (decomposed runs only).
   struct Window {

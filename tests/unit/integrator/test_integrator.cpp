@@ -2,7 +2,8 @@
 //  * drift_range: x += dt v, θ += dt ω for mobile elements, returning dt · max |v| (its
 //    maximum is taken over bit patterns; NaN and infinite speeds must survive it);
 //  * kick_kick_drift: the second half kick of a sub-step, the first of the next and the next
-//    drift in one blocked sweep, bit for bit half_kick twice and then drift_range.
+//    drift in one blocked sweep, bit for bit half_kick twice and then drift_range, with the
+//    forces of the range then zero (and the others' untouched).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -137,12 +138,17 @@ TEST(KickKickDrift, IsTwoHalfKicksAndADriftBitForBit) {
       half_kick(kind, ocean, ka, tau);
       half_kick(kind, ocean, ka, tau);
       const double ma = drift_range(a, lo, hi, dt);
+      a.clear_forces(lo, hi);  // kick_kick_drift leaves them zero for the next force pass
       const double mb =
           kick_kick_drift(kind, ocean, arrays(b, fb).slice(lo, hi - lo), b, lo, tau, dt);
       EXPECT_EQ(std::memcmp(&ma, &mb, sizeof ma), 0) << n;
       for (Field f : {Field::X, Field::Y, Field::Theta, Field::Vx, Field::Vy, Field::Omega,
                       Field::Fx, Field::Fy, Field::Torque})
         EXPECT_TRUE(same_bits(a.field(f), b.field(f))) << field_name(f) << " n " << n;
+      if (lo > 0) {
+        EXPECT_NE(b.fx[lo - 1], 0.0);
+      }
+      EXPECT_EQ(b.fx[lo], 0.0);
     }
   }
 }
