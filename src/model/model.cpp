@@ -828,6 +828,7 @@ void Model::open_window() {
   }
   if (keep) {
     reopen_window(t_open);
+    w.keep_seconds = w.open_seconds;
     return;
   }
   std::vector<int>& owner = w.owner;
@@ -919,6 +920,7 @@ void Model::open_window() {
   w.plan_bond_version = bond_version;
   ++stats_.window_plans;
   reopen_window(t_open);
+  w.first_plan = w.plan_seconds == 0;
   w.plan_seconds = w.open_seconds;
 }
 
@@ -976,8 +978,14 @@ bool Model::rebalance_pays(int substeps_left) {
   const double busy = busy_seconds();
   // Busy time since the window opened: the longer the window, the less the host's jitter
   // weighs against a real imbalance.
-  // (A rebalance plans afresh: its cost is that of the last opening that planned.)
-  const std::vector<double> mine = {busy - w.busy_open, w.plan_seconds, last_close_seconds_};
+  // (A rebalance plans afresh: its cost is that of the last opening that planned. When that
+  // was the window's first, it also faulted in the window's arrays, which a later planning
+  // reuses: P1 1M on 2 ranks, 1.2-1.3 s against 0.06-0.08 s. A planning is then priced at
+  // three openings that kept a plan, 0.027-0.035 s each there, when one was timed.)
+  const double plan = w.first_plan && w.keep_seconds > 0
+                          ? std::min(w.plan_seconds, 3.0 * w.keep_seconds)
+                          : w.plan_seconds;
+  const std::vector<double> mine = {busy - w.busy_open, plan, last_close_seconds_};
   const std::vector<double> t = comm_.allgatherv(mine);  // the same values on every rank
   double mx = 0, mn = t.empty() ? 0 : t[0], sum = 0, open = 0;
   double close = t.size() > 2 ? t[2] : 0;

@@ -236,6 +236,10 @@ class Model {
     double busy_open = 0;       // busy_seconds() when the window opened
     double open_seconds = 0;    // what opening this window took
     double plan_seconds = 0;    // what the last opening that planned afresh took
+    // what the last opening that kept the plan took, and whether the planning timed in
+    // plan_seconds is the window's first (its arrays then faulted in fresh pages)
+    double keep_seconds = 0;
+    bool first_plan = true;
     // What the plan was made for (open_window keeps it while these match).
     std::uint64_t plan_epoch = 0, plan_bond_version = 0;
     std::size_t plan_pairs = 0, plan_bonds = 0;
