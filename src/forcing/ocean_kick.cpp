@@ -27,8 +27,12 @@ struct KickConsts {
   double tau;      // s
 };
 
-KickConsts kick_consts(const OceanDragParams& ocean, double tau) {
-  return {std::cos(ocean.turning_angle), std::sin(ocean.turning_angle),
+// The turning angle's cosine and sine only for the drag kinds, which alone read them: the
+// kicks without drag run in blocks of 256 elements inside kick_kick_drift (model/integrator),
+// where a sin and a cos per call cost as much as the kick of ~25 elements.
+KickConsts kick_consts(const OceanDragParams& ocean, double tau, KickKind kind) {
+  const bool drag = kind == KickKind::Drag || kind == KickKind::DragCoriolis;
+  return {drag ? std::cos(ocean.turning_angle) : 1.0, drag ? std::sin(ocean.turning_angle) : 0.0,
           ocean.rho_water * ocean.c_water, 1.0 / tau, tau};
 }
 
@@ -341,7 +345,7 @@ std::size_t quartic_at(Isa isa, const KickConsts& q, const KickArrays& k) {
 
 void half_kick_newton(KickKind kind, const OceanDragParams& ocean, const KickArrays& a,
                       double tau) {
-  const KickConsts q = kick_consts(ocean, tau);
+  const KickConsts q = kick_consts(ocean, tau, kind);
   switch (kind) {
     case KickKind::Explicit:
       newton_all<false, false>(q, a);
@@ -361,7 +365,7 @@ void half_kick_newton(KickKind kind, const OceanDragParams& ocean, const KickArr
 void half_kick_quartic(KickKind kind, const OceanDragParams& ocean, const KickArrays& a, double tau,
                        Isa isa, std::size_t* fallbacks) {
   if (!isa_supported(isa)) isa = Isa::Baseline;
-  const KickConsts q = kick_consts(ocean, tau);
+  const KickConsts q = kick_consts(ocean, tau, kind);
   const bool stress = a.stress_x != nullptr;
   std::size_t nf = 0;
   switch (kind) {
