@@ -1058,7 +1058,7 @@ void HopkinsContact::adjust_plastic_overlaps(const PairList& pairs) {
   for (std::size_t k = 0; k < pairs.size(); ++k) adjust_plastic_overlap(pairs, k);
 }
 
-std::vector<std::vector<double>*> HopkinsContact::deferred_halo_fields(ElementStore& e) {
+std::vector<AlignedVector<double>*> HopkinsContact::deferred_halo_fields(ElementStore& e) {
   if (!window_ || !p_.ridging) return {};
   if (dr_.size() != e.size()) dr_.assign(e.size(), 0.0);
   return {&e.ice_area, &e.radius, &dr_};

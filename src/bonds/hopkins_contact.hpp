@@ -90,7 +90,7 @@ class HopkinsContact final : public ContactModel {
   // pairs on 2 ranks) that the packs never use.
   void unpack_window(const ElementStore& full_elements, const PairList& full_pairs,
                      const std::vector<std::span<const char>>& packed) override;
-  std::vector<std::vector<double>*> deferred_halo_fields(ElementStore& local_elements) override;
+  std::vector<AlignedVector<double>*> deferred_halo_fields(ElementStore& local_elements) override;
   void after_halo(ElementStore& local_elements, const PairList& local_pairs) override;
   /// Two passes in a window (contact_model.hpp). The local copy orders its bonds with both
   /// elements owned first; the owned pass runs those and the unbonded contacts between owned
@@ -252,7 +252,8 @@ class HopkinsContact final : public ContactModel {
   bool ridge_valid_ = false;
   // scratch
   mutable std::vector<double> cos_, sin_;  // cos, sin of each element's angle (scratch)
-  std::vector<double> dA_, dr_;
+  std::vector<double> dA_;
+  AlignedVector<double> dr_;
   // localize()'s maps from full bonds and pairs to a window's (scratch, kept for the next)
   mutable std::vector<std::int32_t> bond_local_scratch_;
   mutable std::vector<std::int64_t> pair_local_scratch_;

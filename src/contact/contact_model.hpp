@@ -89,7 +89,7 @@ class ContactModel {
   /// owned elements and that the ghosts need before the next forces (ridged footprints). The
   /// Model sends them with the next sub-step's position halo (one message per neighbouring
   /// rank and sub-step) and at the close of the window, then calls after_halo(). Empty: none.
-  virtual std::vector<std::vector<double>*> deferred_halo_fields(ElementStore& local_elements) {
+  virtual std::vector<AlignedVector<double>*> deferred_halo_fields(ElementStore& local_elements) {
     return {};
   }
   /// Whether after_substep may change footprints (radius, ice area) and so masses and

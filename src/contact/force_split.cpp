@@ -8,8 +8,8 @@ namespace floes {
 
 namespace {
 // v[q] = v[order[q]], through `tmp` (which ends up holding v's old storage).
-template <class T>
-void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& tmp) {
+template <class V>
+void permute(V& v, const std::vector<std::uint32_t>& order, V& tmp) {
   window_pack::resize_growing(tmp, order.size());
   for (std::size_t q = 0; q < order.size(); ++q) tmp[q] = v[order[q]];
   v.swap(tmp);
@@ -47,8 +47,8 @@ void split_pairs(PairList& p, std::vector<std::uint32_t>& pair_full,
   part(sb, n, false);
   s.shifted_owned_end = order.size();
   part(sb, n, true);
-  permute(p.i, order, sc.u32);
-  permute(p.j, order, sc.u32);
+  permute(p.i, order, sc.pair_u32);
+  permute(p.j, order, sc.pair_u32);
   if (p.has_shifts()) {
     permute(p.shift_x, order, sc.f64);
     permute(p.shift_y, order, sc.f64);

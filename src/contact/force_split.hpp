@@ -48,7 +48,8 @@ struct SplitScratch {
   std::vector<std::uint8_t> ghost;
   std::vector<std::uint32_t> order, pos, u32;
   std::vector<std::int32_t> source;
-  std::vector<double> f64;
+  AlignedVector<std::uint32_t> pair_u32;  // the pair list's arrays
+  AlignedVector<double> f64;
 };
 
 /// Reorders `pairs` and `pair_full` (local pair -> full index, permuted alike) into the four

@@ -165,8 +165,8 @@ class HookeContact : public ContactModel {
   /// the CPU lacks.
   void set_isa(Isa isa);
   Isa isa() const { return isa_; }
-  const std::vector<double>& spring_x() const { return xi_x_; }
-  const std::vector<double>& spring_y() const { return xi_y_; }
+  const AlignedVector<double>& spring_x() const { return xi_x_; }
+  const AlignedVector<double>& spring_y() const { return xi_y_; }
   const PairHistory& history() const { return history_; }
 
   /// Springs, reduced masses and pair matching, for an exact restart.
@@ -175,12 +175,15 @@ class HookeContact : public ContactModel {
     std::vector<double> xi_x, xi_y, m_eff;
     PairHistory::State history;
   };
-  State state() const { return {tracking_, xi_x_, xi_y_, m_eff_, history_.state()}; }
+  State state() const {
+    auto v = [](const AlignedVector<double>& a) { return std::vector<double>(a.begin(), a.end()); };
+    return {tracking_, v(xi_x_), v(xi_y_), v(m_eff_), history_.state()};
+  }
   void restore(State s) {
     tracking_ = s.tracking;
-    xi_x_ = std::move(s.xi_x);
-    xi_y_ = std::move(s.xi_y);
-    m_eff_ = std::move(s.m_eff);
+    xi_x_.assign(s.xi_x.begin(), s.xi_x.end());
+    xi_y_.assign(s.xi_y.begin(), s.xi_y.end());
+    m_eff_.assign(s.m_eff.begin(), s.m_eff.end());
     history_.restore(std::move(s.history));
   }
   /// Number of listed pairs that overlap (r < r_i + r_j) in the store's current state.
@@ -191,7 +194,7 @@ class HookeContact : public ContactModel {
   Isa isa_ = Isa::Baseline;
   PairHistory history_;
   bool tracking_ = false;
-  std::vector<double> xi_x_, xi_y_, m_eff_;
+  AlignedVector<double> xi_x_, xi_y_, m_eff_;  // per pair, in list order
   std::vector<PairForce> kept_, ghost_;  // two-pass forces: results between the passes
 };
 

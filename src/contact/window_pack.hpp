@@ -16,21 +16,22 @@ namespace floes::window_pack {
 /// refilled at every opening, and the blocks move by a few elements each time; growing to the
 /// exact size reallocated them at every opening that grew a block (fresh pages: a replanning
 /// opening took 0.3 s instead of 0.07 s at 1M elements on 2 ranks).
-template <class T>
-void reserve_growing(std::vector<T>& v, std::size_t n) {
+template <class T, class A>
+void reserve_growing(std::vector<T, A>& v, std::size_t n) {
   if (n > v.capacity()) v.reserve(n + n / 16);
 }
 /// v.resize(n) through reserve_growing.
-template <class T>
-void resize_growing(std::vector<T>& v, std::size_t n) {
+template <class T, class A>
+void resize_growing(std::vector<T, A>& v, std::size_t n) {
   reserve_growing(v, n);
   v.resize(n);
 }
 
 /// dst[k] = src[idx[k]] for every k, copied run by run: a window's element, pair and bond
 /// subsets are long runs of consecutive indices (the owned block), so this is mostly memcpy.
-template <class T>
-void gather(const std::vector<T>& src, const std::vector<std::uint32_t>& idx, std::vector<T>& dst) {
+template <class T, class A, class B>
+void gather(const std::vector<T, A>& src, const std::vector<std::uint32_t>& idx,
+            std::vector<T, B>& dst) {
   static_assert(std::is_trivially_copyable_v<T>);
   const std::size_t n = idx.size();
   resize_growing(dst, n);
@@ -49,8 +50,8 @@ void gather(const std::vector<T>& src, const std::vector<std::uint32_t>& idx, st
 /// dropped, its capacity is kept. A window refills the arrays of the last one in pages already
 /// faulted in (faulting in the ~40 MB of springs of a 1M-element window on 2 ranks took
 /// ~0.06 s on the benchmark VM, as long as two of its sub-steps).
-template <class T>
-void recycle(std::vector<T>& dst, std::vector<T>& spare) {
+template <class T, class A>
+void recycle(std::vector<T, A>& dst, std::vector<T, A>& spare) {
   dst.swap(spare);
   dst.clear();
 }

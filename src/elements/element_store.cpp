@@ -16,7 +16,7 @@ constexpr std::array<std::string_view, kFieldCount> kFieldNames = {
 
 std::string_view field_name(Field f) { return kFieldNames[static_cast<int>(f)]; }
 
-std::vector<double>& ElementStore::field(Field f) {
+AlignedVector<double>& ElementStore::field(Field f) {
   switch (f) {
     case Field::X: return x;
     case Field::Y: return y;
@@ -40,7 +40,7 @@ std::vector<double>& ElementStore::field(Field f) {
   throw std::logic_error("ElementStore::field: no such field");
 }
 
-const std::vector<double>& ElementStore::field(Field f) const {
+const AlignedVector<double>& ElementStore::field(Field f) const {
   return const_cast<ElementStore*>(this)->field(f);
 }
 
@@ -82,16 +82,16 @@ std::size_t ElementStore::add(const ElementInit& e) {
 }
 
 namespace {
-template <class T>
-void keep_where(std::vector<T>& v, const std::vector<char>& keep) {
+template <class V>
+void keep_where(V& v, const std::vector<char>& keep) {
   std::size_t k = 0;
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (keep[i]) v[k++] = v[i];
   }
   v.resize(k);
 }
-template <class T>
-void permute(std::vector<T>& v, const std::vector<std::size_t>& perm, std::vector<T>& scratch) {
+template <class V>
+void permute(V& v, const std::vector<std::size_t>& perm, V& scratch) {
   scratch.resize(v.size());
   for (std::size_t k = 0; k < perm.size(); ++k) scratch[k] = v[perm[k]];
   v.swap(scratch);
@@ -109,7 +109,7 @@ std::size_t ElementStore::compact(const std::vector<char>& keep) {
 
 void ElementStore::reorder(const std::vector<std::size_t>& perm) {
   if (perm.size() != size()) throw std::invalid_argument("ElementStore::reorder: size mismatch");
-  std::vector<double> scratch;
+  AlignedVector<double> scratch;
   for (int f = 0; f < kFieldCount; ++f) permute(field(static_cast<Field>(f)), perm, scratch);
   std::vector<std::uint8_t> sk;
   permute(kind, perm, sk);

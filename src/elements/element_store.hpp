@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/aligned_vector.hpp"
+
 namespace floes {
 
 enum class ElementKind : std::uint8_t { Mobile = 0, Fixed = 1 };
@@ -45,7 +47,7 @@ struct MassParams {
 
 class ElementStore {
  public:
-  std::vector<double> x, y, vx, vy, theta, omega, radius, ice_area, ice_volume, snow_volume,
+  AlignedVector<double> x, y, vx, vy, theta, omega, radius, ice_area, ice_volume, snow_volume,
       surface_temperature, mass, inertia, fx, fy, torque, eta;
   std::vector<std::uint8_t> kind;  // ElementKind
   std::vector<std::int64_t> id;
@@ -79,8 +81,8 @@ class ElementStore {
   void set_next_id(std::int64_t n) { next_id_ = n; }
 
   /// A field by name.
-  std::vector<double>& field(Field f);
-  const std::vector<double>& field(Field f) const;
+  AlignedVector<double>& field(Field f);
+  const AlignedVector<double>& field(Field f) const;
 
   /// Set the accumulated forces and torques to zero.
   void clear_forces();

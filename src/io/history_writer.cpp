@@ -7,6 +7,7 @@
 #include <cmath>
 #include <ctime>
 #include <filesystem>
+#include <span>
 #include <sstream>
 
 #include "core/config.hpp"
@@ -775,7 +776,7 @@ void ElementSnapshotWriter::write(double time, const ElementStore& st,
       fx[e] = st.is_fixed(e) ? 1 : 0;
     }
     const std::size_t s0 = total_;
-    const auto putd = [&](const char* name, const std::vector<double>& d) {
+    const auto putd = [&](const char* name, std::span<const double> d) {
       nc::check(nc_put_vara_double(ncid_, v_[name], &s0, &n, d.data()), tmp,
                 std::string("writing ") + name);
     };

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <span>
 #include <sstream>
 
 #include "bonds/hopkins_contact.hpp"
@@ -434,7 +435,7 @@ void Model::remap_and_export() {
   };
   std::vector<OverIce> over;
   const std::size_t own_lo = weights_.own_begin(), nown = weights_.own_end() - own_lo;
-  auto over_ice = [&](const std::vector<double>& q, double sign, std::vector<double>& out,
+  auto over_ice = [&](std::span<const double> q, double sign, std::vector<double>& out,
                       bool clipped = false) {
     if (over_ice_products_.size() <= over.size()) over_ice_products_.emplace_back();
     std::vector<double>& aq = over_ice_products_[over.size()];
@@ -477,8 +478,8 @@ void Model::remap_and_export() {
                                   [n](const std::vector<double>& v) { return v.size() == n; });
     std::vector<std::vector<double>> totals;  // the nflux + 1 element totals in one reduction
     if (have) {
-      std::vector<const std::vector<double>*> fields;
-      for (std::size_t k = 0; k <= nflux; ++k) fields.push_back(&t.element[k]);
+      std::vector<std::span<const double>> fields;
+      for (std::size_t k = 0; k <= nflux; ++k) fields.push_back(t.element[k]);
       totals = weights_.to_grid(fields);
     }
     for (std::size_t k = 0; k <= nflux; ++k) {
@@ -1012,12 +1013,12 @@ bool Model::rebalance_pays(int substeps_left) {
   return rebalance_always_ || (persistent && loss > 4.0 * reopen);
 }
 
-void Model::halo_max(const std::vector<std::vector<double>*>& arrays, double* vmax) {
+void Model::halo_max(const std::vector<AlignedVector<double>*>& arrays, double* vmax) {
   halo_post(arrays, vmax);
   halo_wait(arrays, vmax);
 }
 
-void Model::halo_post(const std::vector<std::vector<double>*>& arrays, const double* vmax) {
+void Model::halo_post(const std::vector<AlignedVector<double>*>& arrays, const double* vmax) {
   Window& w = win_;
   const std::size_t na = arrays.size();
   // The maximum rides on the halo messages when every rank sends to every other; otherwise
@@ -1036,7 +1037,7 @@ void Model::halo_post(const std::vector<std::vector<double>*>& arrays, const dou
     std::vector<double>& sb = send_buf[r];
     sb.resize(na * w.send[r].size() + extra);
     std::size_t q = 0;
-    for (const std::vector<double>* a : arrays)
+    for (const AlignedVector<double>* a : arrays)
       for (const std::uint32_t k : w.send[r]) sb[q++] = (*a)[k];
     if (extra) sb[q] = *vmax;
     w.recv_buf[r].resize(na * w.recv[r].size() + extra);
@@ -1044,7 +1045,7 @@ void Model::halo_post(const std::vector<std::vector<double>*>& arrays, const dou
   comm_.exchange_begin(send_buf, w.recv_buf);
 }
 
-void Model::halo_wait(const std::vector<std::vector<double>*>& arrays, double* vmax) {
+void Model::halo_wait(const std::vector<AlignedVector<double>*>& arrays, double* vmax) {
   Window& w = win_;
   const bool ride = vmax && w.complete;
   const int me = comm_.rank();
@@ -1055,7 +1056,7 @@ void Model::halo_wait(const std::vector<std::vector<double>*>& arrays, double* v
   for (std::size_t r = 0; r < w.recv.size(); ++r) {
     const std::vector<double>& rb = w.recv_buf[r];
     std::size_t q = 0;
-    for (std::vector<double>* a : arrays)
+    for (AlignedVector<double>* a : arrays)
       for (const std::uint32_t k : w.recv[r]) (*a)[k] = rb[q++];
     if (ride && static_cast<int>(r) != me) {
       const double v = rb[q];
@@ -1080,7 +1081,7 @@ void Model::close_window() {
   // 1. The owned blocks of what the dynamics changes, then every block on every rank.
   const std::size_t lo = w.offsets[comm_.rank()];
   std::vector<double*> full;
-  auto put = [&](const std::vector<double>& src, std::vector<double>& dst) {
+  auto put = [&](const auto& src, auto& dst) {
     for (std::size_t k = w.own_lo; k < w.own_hi; ++k) dst[lo + (k - w.own_lo)] = src[k];
     full.push_back(dst.data());
   };

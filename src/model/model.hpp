@@ -180,11 +180,11 @@ class Model {
   void close_window();
   /// Refresh the ghost copies of the listed arrays of the window's store from their owners
   /// (collective); with vmax, also replace *vmax by its maximum over the ranks.
-  void halo_max(const std::vector<std::vector<double>*>& arrays, double* vmax);
+  void halo_max(const std::vector<AlignedVector<double>*>& arrays, double* vmax);
   /// halo_max in two halves (work may run between them): post the messages, then wait for
   /// the ghosts' values and the maximum.
-  void halo_post(const std::vector<std::vector<double>*>& arrays, const double* vmax);
-  void halo_wait(const std::vector<std::vector<double>*>& arrays, double* vmax);
+  void halo_post(const std::vector<AlignedVector<double>*>& arrays, const double* vmax);
+  void halo_wait(const std::vector<AlignedVector<double>*>& arrays, double* vmax);
   /// Those of the window's owned elements.
   KickArrays window_kick_arrays();
   /// The window's owned pass of the two-pass forces (clears the forces first).
@@ -222,7 +222,7 @@ class Model {
     std::vector<std::uint8_t> local;
     // Arrays of e (and of contact) in each sub-step's halo: positions, angles, velocities
     // and the contact model's deferred_halo_fields() (also sent once at the close).
-    std::vector<std::vector<double>*> halo_fields, deferred;
+    std::vector<AlignedVector<double>*> halo_fields, deferred;
     std::vector<double> uw, vw, fext_x, fext_y, coriolis, tau_ocean_x, tau_ocean_y;
     std::vector<std::uint8_t> mobile;
     std::vector<std::vector<std::uint32_t>> send, recv;  // halo plan: local indices per rank

@@ -31,9 +31,13 @@ std::string g17(double v) {
   return b;
 }
 
-template <class T>
-std::vector<std::int64_t> to_int64(const std::vector<T>& v) {
+template <class T, class A>
+std::vector<std::int64_t> to_int64(const std::vector<T, A>& v) {
   return std::vector<std::int64_t>(v.begin(), v.end());
+}
+template <class A>
+std::vector<double> to_std(const std::vector<double, A>& v) {
+  return std::vector<double>(v.begin(), v.end());
 }
 
 /// Reads entries of a bundle, every failure a floes::Error naming the entry.
@@ -270,7 +274,7 @@ void Model::save_state(StateBundle& s) const {
   // Elements, every field in the store's current order.
   for (int f = 0; f < kFieldCount; ++f) {
     s.reals["element." + std::string(field_name(static_cast<Field>(f)))] =
-        elements_.field(static_cast<Field>(f));
+        to_std(elements_.field(static_cast<Field>(f)));
   }
   s.integers["element.kind"] = to_int64(elements_.kind);
   s.integers["element.id"] = elements_.id;
@@ -333,8 +337,8 @@ void Model::save_state(StateBundle& s) const {
     const NeighborList::State n = neighbors_->state();
     s.integers["neighbors.i"] = to_int64(n.pairs.i);
     s.integers["neighbors.j"] = to_int64(n.pairs.j);
-    s.reals["neighbors.shift_x"] = n.pairs.shift_x;
-    s.reals["neighbors.shift_y"] = n.pairs.shift_y;
+    s.reals["neighbors.shift_x"] = to_std(n.pairs.shift_x);
+    s.reals["neighbors.shift_y"] = to_std(n.pairs.shift_y);
     s.integers["neighbors.shifted_begin"] = {static_cast<std::int64_t>(n.pairs.shifted_begin)};
     s.reals["neighbors.x0"] = n.x0;
     s.reals["neighbors.y0"] = n.y0;
@@ -448,8 +452,9 @@ void Model::restore_state(const StateBundle& s) {
   const std::size_t nc = grid_.size();
   ElementStore e;
   for (int f = 0; f < kFieldCount; ++f) {
-    e.field(static_cast<Field>(f)) =
+    const std::vector<double>& v =
         r.reals("element." + std::string(field_name(static_cast<Field>(f))), n);
+    e.field(static_cast<Field>(f)).assign(v.begin(), v.end());
   }
   for (std::int64_t k : r.integers("element.kind", n)) {
     if (k != 0 && k != 1) throw Error("restart entry 'element.kind' holds " + std::to_string(k));
@@ -504,8 +509,10 @@ void Model::restore_state(const StateBundle& s) {
     }
     ns.pairs.i.assign(pi.begin(), pi.end());
     ns.pairs.j.assign(pj.begin(), pj.end());
-    ns.pairs.shift_x = r.reals_0_or("neighbors.shift_x", pi.size());
-    ns.pairs.shift_y = r.reals("neighbors.shift_y", ns.pairs.shift_x.size());
+    const std::vector<double>& sx = r.reals_0_or("neighbors.shift_x", pi.size());
+    ns.pairs.shift_x.assign(sx.begin(), sx.end());
+    const std::vector<double>& sy = r.reals("neighbors.shift_y", sx.size());
+    ns.pairs.shift_y.assign(sy.begin(), sy.end());
     ns.pairs.shifted_begin = static_cast<std::size_t>(r.integer("neighbors.shifted_begin"));
     ns.x0 = r.reals("neighbors.x0");
     ns.y0 = r.reals("neighbors.y0", ns.x0.size());

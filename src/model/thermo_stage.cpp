@@ -438,8 +438,8 @@ void ThermoStage::book_cell_totals(const RemapWeights& w, const ElementStore& e,
   // Removed elements leave the store: their share goes to the cells they covered.
   totals_.removed.assign(kExportTotals, std::vector<double>(grid_->size(), 0.0));
   if (any_removed) {
-    std::vector<const std::vector<double>*> fields;
-    for (const auto& g : gone) fields.push_back(&g);
+    std::vector<std::span<const double>> fields;
+    for (const auto& g : gone) fields.push_back(g);
     totals_.removed = w.to_grid(fields);  // one reduction
   }
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 
@@ -43,8 +44,7 @@ struct Axis {
   }
 };
 
-Axis make_axis(bool periodic, double dmin, double dmax, const std::vector<double>& pos,
-               double width) {
+Axis make_axis(bool periodic, double dmin, double dmax, std::span<const double> pos, double width) {
   Axis a;
   a.periodic = periodic;
   if (periodic) {
@@ -267,8 +267,8 @@ const std::vector<std::size_t>& NeighborList::build(ElementStore& e, const Domai
     }
   }
 
-  x0_ = e.x;
-  y0_ = e.y;
+  x0_.assign(e.x.begin(), e.x.end());
+  y0_.assign(e.y.begin(), e.y.end());
   return perm_;
 }
 

@@ -67,8 +67,8 @@ void PairHistory::reset(const ElementStore& e, const PairList& pairs) {
 }
 
 void PairHistory::remap(const ElementStore& e, const PairList& pairs,
-                        std::initializer_list<std::vector<double>*> arrays,
-                        std::initializer_list<std::vector<double>*> odd_arrays) {
+                        std::initializer_list<AlignedVector<double>*> arrays,
+                        std::initializer_list<AlignedVector<double>*> odd_arrays) {
   std::vector<PairKey> keys;
   std::vector<std::uint32_t> sorted;
   std::vector<char> flipped;
@@ -92,8 +92,8 @@ void PairHistory::remap(const ElementStore& e, const PairList& pairs,
       ++b;
     }
   }
-  std::vector<double> next;
-  auto move = [&](std::vector<double>* v, bool odd) {
+  AlignedVector<double> next;
+  auto move = [&](AlignedVector<double>* v, bool odd) {
     if (v->size() != keys_.size()) {
       throw std::logic_error("PairHistory::remap: array not aligned with the previous pair list");
     }
@@ -106,8 +106,8 @@ void PairHistory::remap(const ElementStore& e, const PairList& pairs,
     }
     v->swap(next);
   };
-  for (std::vector<double>* v : arrays) move(v, false);
-  for (std::vector<double>* v : odd_arrays) move(v, true);
+  for (AlignedVector<double>* v : arrays) move(v, false);
+  for (AlignedVector<double>* v : odd_arrays) move(v, true);
   keys_.swap(keys);
   sorted_.swap(sorted);
   flipped_.swap(flipped);

@@ -38,8 +38,8 @@ class PairHistory {
   /// a vector from j's to i's contact point): they are negated where the pair's orientation
   /// (which of the two ids is i) differs between the two lists.
   void remap(const ElementStore& elements, const PairList& pairs,
-             std::initializer_list<std::vector<double>*> arrays,
-             std::initializer_list<std::vector<double>*> odd_arrays = {});
+             std::initializer_list<AlignedVector<double>*> arrays,
+             std::initializer_list<AlignedVector<double>*> odd_arrays = {});
 
   /// For new pair k, its index in the previous list, or -1 when it is new (valid after remap).
   const std::vector<std::int64_t>& old_index() const { return old_index_; }

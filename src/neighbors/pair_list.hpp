@@ -14,11 +14,13 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/aligned_vector.hpp"
+
 namespace floes {
 
 struct PairList {
-  std::vector<std::uint32_t> i, j;
-  std::vector<double> shift_x, shift_y;
+  AlignedVector<std::uint32_t> i, j;
+  AlignedVector<double> shift_x, shift_y;
   std::size_t shifted_begin = 0;
   std::size_t size() const { return i.size(); }
   bool has_shifts() const { return !shift_x.empty(); }

@@ -239,15 +239,15 @@ void RemapWeights::plan_sums(std::size_t nc) {
 }
 
 std::vector<std::vector<double>> RemapWeights::to_grid(
-    const std::vector<const std::vector<double>*>& fields) const {
+    const std::vector<std::span<const double>>& fields) const {
   std::vector<const double*> own;
   own.reserve(fields.size());
-  for (const std::vector<double>* q : fields) {
-    if (q->size() != element_count())
-      throw Error("remap: element field has " + std::to_string(q->size()) +
+  for (const std::span<const double> q : fields) {
+    if (q.size() != element_count())
+      throw Error("remap: element field has " + std::to_string(q.size()) +
                   " values, the weights were built for " + std::to_string(element_count()) +
                   " elements (rebuild the weights after adding or removing elements)");
-    own.push_back(q->data() + lo_);
+    own.push_back(q.data() + lo_);
   }
   return to_grid_own(own);
 }
@@ -329,8 +329,8 @@ std::vector<std::vector<double>> RemapWeights::to_grid_own(
   return out;
 }
 
-std::vector<double> RemapWeights::to_grid(const std::vector<double>& q) const {
-  return std::move(to_grid({&q})[0]);
+std::vector<double> RemapWeights::to_grid(std::span<const double> q) const {
+  return std::move(to_grid({q})[0]);
 }
 
 std::vector<double> RemapWeights::to_elements_per_ice_area(const std::vector<double>& f) const {
@@ -349,7 +349,7 @@ std::vector<double> RemapWeights::to_elements_per_ice_area(const std::vector<dou
 }
 
 std::vector<double> RemapWeights::distribute_extensive(const std::vector<double>& Q,
-                                                       const std::vector<double>& A,
+                                                       std::span<const double> A,
                                                        double* left_on_grid) const {
   const std::vector<double> a = to_grid(A);
   if (Q.size() != cell_count())
@@ -459,8 +459,8 @@ void bracket(const std::vector<double>& c, double x, bool periodic, double lo, d
 }
 }  // namespace
 
-void GridSampler::build(const Grid& grid, const std::vector<double>& x,
-                        const std::vector<double>& y, bool periodic_x, bool periodic_y) {
+void GridSampler::build(const Grid& grid, std::span<const double> x, std::span<const double> y,
+                        bool periodic_x, bool periodic_y) {
   std::vector<double> xc(grid.nx()), yc(grid.ny());
   for (int i = 0; i < grid.nx(); ++i) xc[i] = grid.xc(i);
   for (int j = 0; j < grid.ny(); ++j) yc[j] = grid.yc(j);

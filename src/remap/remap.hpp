@@ -15,6 +15,7 @@
 #include <Eigen/SparseCore>
 #include <cstdint>
 #include <initializer_list>
+#include <span>
 #include <vector>
 
 #include "elements/element_store.hpp"
@@ -90,13 +91,13 @@ class RemapWeights {
 
   /// q_c = sum_e w_ec q_e for an extensive element quantity (m2, m3, kg, kg m s-1, N, ...).
   /// q holds every element's value; each rank adds its own elements'.
-  std::vector<double> to_grid(const std::vector<double>& element_values) const;
+  std::vector<double> to_grid(std::span<const double> element_values) const;
   /// The same for several quantities in one reduction.
   std::vector<std::vector<double>> to_grid(
-      const std::vector<const std::vector<double>*>& element_values) const;
+      const std::vector<std::span<const double>>& element_values) const;
   std::vector<std::vector<double>> to_grid(
-      std::initializer_list<const std::vector<double>*> element_values) const {
-    return to_grid(std::vector<const std::vector<double>*>(element_values));
+      std::initializer_list<std::span<const double>> element_values) const {
+    return to_grid(std::vector<std::span<const double>>(element_values));
   }
   /// The same, for values given over the own elements only: own_values[f][k] is the value
   /// of element own_begin() + k. A caller that derives a quantity (a product, say) fills only
@@ -110,7 +111,7 @@ class RemapWeights {
   /// share of the cell's ice area: q_e = A_e sum_c w_ec Q_c / a_c. sum_e q_e = sum_c Q_c over
   /// cells with ice; the total of Q_c in cells without ice is returned in *left_on_grid.
   std::vector<double> distribute_extensive(const std::vector<double>& cell_totals,
-                                           const std::vector<double>& element_ice_area,
+                                           std::span<const double> element_ice_area,
                                            double* left_on_grid) const;
 
  private:
@@ -160,7 +161,7 @@ GridIceState remap_ice_state(const Grid& grid, const ElementStore& store,
 /// In a periodic direction the stencil wraps between the last and the first centre instead.
 class GridSampler {
  public:
-  void build(const Grid& grid, const std::vector<double>& x, const std::vector<double>& y,
+  void build(const Grid& grid, std::span<const double> x, std::span<const double> y,
              bool periodic_x = false, bool periodic_y = false);
   /// Convenience: the centres of all elements of a store.
   void build(const Grid& grid, const ElementStore& store, bool periodic_x = false,

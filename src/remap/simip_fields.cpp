@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include "core/error.hpp"
 
@@ -11,7 +12,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // A_e q_e for an ice-weighted mean sum_e w_ec A_e q_e / a_c (NaN where a_c = 0).
-std::vector<double> area_times(const ElementStore& st, const std::vector<double>& q,
+std::vector<double> area_times(const ElementStore& st, std::span<const double> q,
                                const char* name) {
   if (q.size() != st.size())
     throw Error(std::string("simip fields: element input '") + name + "' has " +
@@ -105,14 +106,14 @@ GriddedFields compute_simip_fields(const Grid& grid, const ElementStore& st, con
   std::vector<std::string> names;
   std::vector<std::vector<double>> element_values;
   std::vector<char> per_area;  // 1: divided by the cell area, 0: by the ice area
-  const auto mean = [&](const char* name, const std::vector<double>& q) {
+  const auto mean = [&](const char* name, std::span<const double> q) {
     names.push_back(name);
     element_values.push_back(area_times(st, q, name));
     per_area.push_back(0);
   };
   mean("sitemptop", st.surface_temperature);
   if (inputs) {
-    const auto add = [&](const char* name, const std::vector<double>& q) {
+    const auto add = [&](const char* name, std::span<const double> q) {
       if (!q.empty()) mean(name, q);
     };
     add("sistrxdtop", inputs->tau_air_x);
@@ -129,8 +130,8 @@ GriddedFields compute_simip_fields(const Grid& grid, const ElementStore& st, con
       per_area.push_back(1);
     }
   }
-  std::vector<const std::vector<double>*> fields;
-  for (const auto& v : element_values) fields.push_back(&v);
+  std::vector<std::span<const double>> fields;
+  for (const auto& v : element_values) fields.push_back(v);
   std::vector<std::vector<double>> g = w.to_grid(fields);
   for (std::size_t k = 0; k < names.size(); ++k) {
     for (std::size_t c = 0; c < nc; ++c) {

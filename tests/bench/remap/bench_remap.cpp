@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
   std::vector<double> sink(grid.size());
   const double t1 = time_it(comm, reps, [&] { sink = w.to_grid(q[0]); });
   const double t6 = time_it(comm, reps, [&] {
-    auto g = w.to_grid({&q[0], &q[1], &q[2], &q[3], &q[4], &q[5]});
+    auto g = w.to_grid({q[0], q[1], q[2], q[3], q[4], q[5]});
     sink = g[5];
   });
   std::vector<double> per_element;

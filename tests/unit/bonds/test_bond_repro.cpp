@@ -111,9 +111,9 @@ RunOut run_plate(Isa isa, double zeta_b, int steps, double tau = 20.0, double sc
     c.after_substep(e, pairs, s.domain, dt);
     kick(0.5 * dt);
   }
-  RunOut o{e.fx,           e.fy, e.torque,        e.x,     e.y,
-           e.vx,           e.vy, e.theta,         e.omega, c.bonds().chi1,
-           c.bonds().chi2, {},   c.bonds().intact};
+  auto v = [](const AlignedVector<double>& a) { return std::vector<double>(a.begin(), a.end()); };
+  RunOut o{v(e.fx),    v(e.fy),    v(e.torque),    v(e.x),         v(e.y), v(e.vx),         v(e.vy),
+           v(e.theta), v(e.omega), c.bonds().chi1, c.bonds().chi2, {},     c.bonds().intact};
   for (const BondBreakEvent& ev : c.bonds().events()) {
     o.ev.push_back(ev.time);
     o.ev.push_back(ev.x);

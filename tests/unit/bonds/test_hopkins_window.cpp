@@ -26,8 +26,8 @@ using namespace floes;
 
 namespace {
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+template <class T, class A, class B>
+bool same_bits(const std::vector<T, A>& a, const std::vector<T, B>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
@@ -38,7 +38,7 @@ struct Rank {
   std::vector<std::uint8_t> owned;
   std::vector<std::int64_t> local_of;
   std::unique_ptr<ContactModel> c;
-  std::vector<std::vector<double>*> halo;
+  std::vector<AlignedVector<double>*> halo;
   LocalView view() const { return {&element_full, &pair_full, &owned, &local_of}; }
 };
 
@@ -153,7 +153,7 @@ void check(double sigma_t0, double sigma_c0, double tau, bool periodic) {
     ASSERT_TRUE(w.c->splits_forces());
     ASSERT_FALSE(w.c->needs_force_split());
     w.halo = {&w.e.x, &w.e.y, &w.e.theta, &w.e.vx, &w.e.vy, &w.e.omega};
-    for (std::vector<double>* f : w.c->deferred_halo_fields(w.e)) w.halo.push_back(f);
+    for (AlignedVector<double>* f : w.c->deferred_halo_fields(w.e)) w.halo.push_back(f);
   }
   auto owner = [&](std::size_t k) {
     int r = 0;

@@ -303,7 +303,8 @@ TEST(HookeContact, EveryInstructionSetGivesTheSameBits) {
       }
     }
     EXPECT_LT(nl.pairs().shifted_begin, nl.pairs().size());
-    return Out{e.fx, e.fy, e.torque, c.spring_x(), c.spring_y()};
+    auto v = [](const AlignedVector<double>& a) { return std::vector<double>(a.begin(), a.end()); };
+    return Out{v(e.fx), v(e.fy), v(e.torque), v(c.spring_x()), v(c.spring_y())};
   };
   auto same_bits = [](const std::vector<double>& a, const std::vector<double>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "forcing/external_forces.hpp"
@@ -69,7 +70,7 @@ KickArrays arrays(ElementStore& e, Forcing& f) {
   return kick_arrays_of(e, f.fxe, f.fye, f.uw, f.vw, f.cor, f.mobile);
 }
 
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+bool same_bits(std::span<const double> a, std::span<const double> b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 

@@ -88,6 +88,13 @@ TEST_P(NeighborCases, EqualsBruteForceAtBuild) {
   const IdPairs brute = brute_force_pairs(e, d, skin);
   EXPECT_GT(brute.size(), 1000u);
   EXPECT_EQ(listed_pairs(e, nl.pairs(), d, skin), brute);
+  // The pair arrays start on a cache line (core/aligned_vector.hpp), as the kernels assume
+  // for their speed.
+  for (const void* a : {static_cast<const void*>(nl.pairs().i.data()),
+                        static_cast<const void*>(nl.pairs().j.data()),
+                        static_cast<const void*>(nl.pairs().shift_x.data())}) {
+    if (a) EXPECT_EQ(reinterpret_cast<std::uintptr_t>(a) % kCacheLine, 0u);
+  }
 }
 
 TEST_P(NeighborCases, StaysCompleteAcrossRebuildsWithMotion) {
@@ -221,7 +228,7 @@ TEST_P(PairHistoryIds, SurvivesRebuildAndReorder) {
   h.reset(e, nl.pairs());
   // A value that is a function of the id pair only.
   auto value = [](std::int64_t lo, std::int64_t hi) { return 1.0 + lo * 7919.0 + hi * 0.5; };
-  auto fill = [&](std::vector<double>& a, std::vector<double>& b) {
+  auto fill = [&](AlignedVector<double>& a, AlignedVector<double>& b) {
     const PairList& p = nl.pairs();
     a.resize(p.size());
     b.resize(p.size());
@@ -231,7 +238,7 @@ TEST_P(PairHistoryIds, SurvivesRebuildAndReorder) {
       b[k] = id_i < id_j ? a[k] : -a[k];  // odd under i <-> j, like a spring vector
     }
   };
-  std::vector<double> a, b;
+  AlignedVector<double> a, b;
   fill(a, b);
   std::set<std::pair<std::int64_t, std::int64_t>> before;
   for (std::size_t k = 0; k < nl.pairs().size(); ++k) {

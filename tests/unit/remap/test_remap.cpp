@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <random>
+#include <span>
 
 #include "core/constants.hpp"
 #include "core/error.hpp"
@@ -80,7 +81,7 @@ ElementStore random_elements(const Grid& g, int n, unsigned seed) {
   return st;
 }
 
-double sum(const std::vector<double>& v) {
+double sum(std::span<const double> v) {
   double s = 0;
   for (double x : v) s += x;
   return s;
@@ -305,7 +306,7 @@ TEST(RemapG1, OwnBlockValuesGiveTheFullFieldsBits) {
     px[e] = st.mass[e] * st.vx[e];
     py[e] = st.mass[e] * st.vy[e];
   }
-  const auto full = w.to_grid({&st.ice_area, &px, &py});
+  const auto full = w.to_grid({st.ice_area, px, py});
   const auto own = w.to_grid_own({st.ice_area.data() + w.own_begin(), px.data(), py.data()});
   ASSERT_EQ(own.size(), 3u);
   for (std::size_t f = 0; f < 3; ++f)

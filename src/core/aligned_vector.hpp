@@ -1,0 +1,37 @@
+#pragma once
+// AlignedVector: a std::vector whose storage starts on a 64-byte boundary (a cache line, and
+// one AVX-512 vector). The element store's fields, the pair list and the hooke contact's
+// per-pair arrays use it. The allocator's own alignment is 16 bytes, so each array of a run
+// started at its own offset within a cache line, and the P1 pair loop at 1M elements ran
+// 9-10 % slower than with every array aligned (docs/results/mpi.md, "Cache-line aligned
+// arrays").
+#include <cstddef>
+#include <new>
+#include <vector>
+
+namespace floes {
+
+inline constexpr std::size_t kCacheLine = 64;
+
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  CacheLineAllocator() noexcept = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) {
+    return static_cast<T*>(::operator new (n * sizeof(T), std::align_val_t{kCacheLine}));
+  }
+  void deallocate(T* p, std::size_t) noexcept {
+    ::operator delete (p, std::align_val_t{kCacheLine});
+  }
+  template <class U>
+  bool operator==(const CacheLineAllocator<U>&) const noexcept {
+    return true;
+  }
+};
+
+template <class T>
+using AlignedVector = std::vector<T, CacheLineAllocator<T>>;
+
+}  // namespace floes
