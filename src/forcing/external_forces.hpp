@@ -46,7 +46,9 @@ struct KickArrays {
   const double* area = nullptr;       // ice area A, m2
   const double* fx = nullptr;         // explicit pair force (contacts, bonds), N
   const double* fy = nullptr;
-  const double* fx_ext = nullptr;     // explicit external force (air, tilt), N
+  // Explicit external force (air, tilt), N. Null for a force of +0.0 everywhere, which only
+  // the kicks without drag accept (they then skip reading it).
+  const double* fx_ext = nullptr;
   const double* fy_ext = nullptr;
   const double* torque = nullptr;     // N m
   const double* uw = nullptr;         // ocean current, m s-1 (used when drag is on)

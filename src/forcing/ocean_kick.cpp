@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 
 // Compiled with -ffp-contract=off -fno-math-errno -fno-trapping-math (src/forcing/CMakeLists.txt):
 // no fused multiply-add, so the baseline, AVX2 and AVX-512 instances of the quartic loop perform
@@ -276,7 +277,10 @@ FLOES_KICK_AVX512 std::size_t quartic_avx512(const KickConsts& q, const KickArra
 // both give the same bits; half_kick_newton keeps the per-element form as the reference.
 // (Out of line and per element, this kick took ~70 % of the integrate stage of P1 at 1M by
 // perf; as a loop the stage is 20-30 % shorter, the kick now running at memory speed.)
-template <bool kCoriolis>
+// kExt false: no external force array (KickArrays::fx_ext null, a force of +0.0 everywhere).
+// The + 0.0 stays (it turns a force of -0.0 into +0.0, as adding a zero array would): the same
+// bits without the 16 bytes per element of reading two zero arrays.
+template <bool kCoriolis, bool kExt>
 [[gnu::always_inline]] inline void linear_block(
     const KickConsts& q, std::size_t nb, const double* __restrict mass,
     const double* __restrict inertia, const double* __restrict fx, const double* __restrict fy,
@@ -288,8 +292,8 @@ template <bool kCoriolis>
   for (std::size_t j = 0; j < nb; ++j) {
     const double m = mass[j];
     const double mt = m * inv_tau;
-    const double bx = mt * vx[j] + (fx[j] + fxe[j]);
-    const double by = mt * vy[j] + (fy[j] + fye[j]);
+    const double bx = mt * vx[j] + (fx[j] + (kExt ? fxe[j] : 0.0));
+    const double by = mt * vy[j] + (fy[j] + (kExt ? fye[j] : 0.0));
     const double mob = mobile[j];
     double m01 = 0.0, m10 = 0.0;
     if constexpr (kCoriolis) {
@@ -304,32 +308,45 @@ template <bool kCoriolis>
   }
 }
 
-template <bool kCoriolis>
+template <bool kCoriolis, bool kExt>
 [[gnu::always_inline]] inline void linear_all(const KickConsts& q, const KickArrays& k) {
-  linear_block<kCoriolis>(q, k.n, k.mass, k.inertia, k.fx, k.fy, k.fx_ext, k.fy_ext, k.torque,
-                          kCoriolis ? k.coriolis : nullptr, k.mobile, k.vx, k.vy, k.omega);
+  linear_block<kCoriolis, kExt>(q, k.n, k.mass, k.inertia, k.fx, k.fy, k.fx_ext, k.fy_ext, k.torque,
+                                kCoriolis ? k.coriolis : nullptr, k.mobile, k.vx, k.vy, k.omega);
 }
 
-template <bool kCoriolis>
+template <bool kCoriolis, bool kExt>
 void linear_baseline(const KickConsts& q, const KickArrays& k) {
-  linear_all<kCoriolis>(q, k);
+  linear_all<kCoriolis, kExt>(q, k);
 }
-template <bool kCoriolis>
+template <bool kCoriolis, bool kExt>
 FLOES_KICK_AVX2 void linear_avx2(const KickConsts& q, const KickArrays& k) {
-  linear_all<kCoriolis>(q, k);
+  linear_all<kCoriolis, kExt>(q, k);
 }
-template <bool kCoriolis>
+template <bool kCoriolis, bool kExt>
 FLOES_KICK_AVX512 void linear_avx512(const KickConsts& q, const KickArrays& k) {
-  linear_all<kCoriolis>(q, k);
+  linear_all<kCoriolis, kExt>(q, k);
+}
+
+template <bool kCoriolis, bool kExt>
+void linear_isa(Isa isa, const KickConsts& q, const KickArrays& k) {
+#if FLOES_HAVE_ISA_CLONES
+  if (isa == Isa::Avx512) return linear_avx512<kCoriolis, kExt>(q, k);
+  if (isa == Isa::Avx2) return linear_avx2<kCoriolis, kExt>(q, k);
+#endif
+  linear_baseline<kCoriolis, kExt>(q, k);
 }
 
 template <bool kCoriolis>
 void linear_at(Isa isa, const KickConsts& q, const KickArrays& k) {
-#if FLOES_HAVE_ISA_CLONES
-  if (isa == Isa::Avx512) return linear_avx512<kCoriolis>(q, k);
-  if (isa == Isa::Avx2) return linear_avx2<kCoriolis>(q, k);
-#endif
-  linear_baseline<kCoriolis>(q, k);
+  if (k.fx_ext)
+    linear_isa<kCoriolis, true>(isa, q, k);
+  else
+    linear_isa<kCoriolis, false>(isa, q, k);
+}
+
+void require_external_force(const KickArrays& k) {
+  if (!k.fx_ext || !k.fy_ext)
+    throw std::logic_error("half kick with drag: the external force arrays are required");
 }
 
 template <bool kCoriolis, bool kStress>
@@ -345,6 +362,7 @@ std::size_t quartic_at(Isa isa, const KickConsts& q, const KickArrays& k) {
 
 void half_kick_newton(KickKind kind, const OceanDragParams& ocean, const KickArrays& a,
                       double tau) {
+  require_external_force(a);
   const KickConsts q = kick_consts(ocean, tau, kind);
   switch (kind) {
     case KickKind::Explicit:
@@ -376,9 +394,11 @@ void half_kick_quartic(KickKind kind, const OceanDragParams& ocean, const KickAr
       linear_at<true>(isa, q, a);
       break;
     case KickKind::Drag:
+      require_external_force(a);
       nf = stress ? quartic_at<false, true>(isa, q, a) : quartic_at<false, false>(isa, q, a);
       break;
     case KickKind::DragCoriolis:
+      require_external_force(a);
       nf = stress ? quartic_at<true, true>(isa, q, a) : quartic_at<true, false>(isa, q, a);
       break;
   }

@@ -1,6 +1,7 @@
 #include "model/model.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -619,14 +620,24 @@ void Model::run_dynamics(double dt_couple) {
   const double dt = dt_couple / nsub;
   stats_.last_substeps = nsub;
   stats_.last_dt_stable = dt_stable;
+  const bool drag = drag_kicks();
+  // No wind, tilt or slope force anywhere (all +0.0, as in P1 and the lab scenes): the kicks
+  // without drag skip reading the two arrays (the same bits). Fixed over the coupling step.
+  const auto all_plus_zero = [](const std::vector<double>& v) {
+    return std::all_of(v.begin(), v.end(),
+                       [](double f) { return std::bit_cast<std::uint64_t>(f) == 0; });
+  };
+  const bool no_external = !drag && all_plus_zero(fext_x_) && all_plus_zero(fext_y_);
   auto kick_arrays = [&]() {
-    if (win_.open) return window_kick_arrays();
-    return kick_arrays_of(elements_, fext_x_, fext_y_, uw_, vw_, coriolis_, mobile_);
+    KickArrays k = win_.open
+                       ? window_kick_arrays()
+                       : kick_arrays_of(elements_, fext_x_, fext_y_, uw_, vw_, coriolis_, mobile_);
+    if (no_external) k.fx_ext = k.fy_ext = nullptr;
+    return k;
   };
 
   tau_ocean_x_.assign(n, 0.0);
   tau_ocean_y_.assign(n, 0.0);
-  const bool drag = drag_kicks();
   // Without drag and without a plastic pass nothing happens between the second half kick of
   // a sub-step and the first of the next: both then run with the next drift in one sweep
   // (kick_kick_drift, the same bits). kick_pending: the last sub-step's second kick is due.

@@ -5,11 +5,13 @@
 // (bisection on the speed |Δ|, independent of the double iteration), and its residual.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "forcing/external_forces.hpp"
@@ -274,6 +276,45 @@ TEST(OceanKick, TheLinearKicksGiveNewtonsBitsAtEveryLevel) {
         }
       }
     }
+  }
+}
+
+TEST(OceanKick, WithoutExternalForceArraysTheLinearKicksGiveTheBitsOfZeroArrays) {
+  // KickArrays::fx_ext null stands for +0.0 everywhere: the kicks without drag then skip the
+  // two loads but keep the addition (-0.0 + +0.0 is +0.0), so every sign of zero comes out as
+  // with arrays of +0.0. All 16 sign patterns of a zero (vx, fx, vy, fy).
+  Batch b0 = sweep();
+  for (int bits = 0; bits < 16; ++bits) {
+    b0.add(1.0, 1e6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, bits % 3 == 0 ? 1.4e-4 : 0.0, true);
+    b0.vx.back() = bits & 1 ? -0.0 : 0.0;
+    b0.fx.back() = bits & 2 ? -0.0 : 0.0;
+    b0.vy.back() = bits & 4 ? -0.0 : 0.0;
+    b0.fy.back() = bits & 8 ? -0.0 : 0.0;
+  }
+  std::fill(b0.fxe.begin(), b0.fxe.end(), 0.0);
+  std::fill(b0.fye.begin(), b0.fye.end(), 0.0);
+  OceanDragParams ocean;
+  for (KickKind kind : {KickKind::Explicit, KickKind::Coriolis}) {
+    for (double tau : {0.5, 1800.0}) {
+      for (Isa isa : levels()) {
+        Batch ref = b0, b = b0;
+        half_kick_quartic(kind, ocean, ref.arrays(0.0), tau, isa);
+        KickArrays k = b.arrays(0.0);
+        k.fx_ext = k.fy_ext = nullptr;
+        half_kick_quartic(kind, ocean, k, tau, isa);
+        EXPECT_TRUE(same_bits(b.vx, ref.vx) && same_bits(b.vy, ref.vy) &&
+                    same_bits(b.omega, ref.omega))
+            << isa_name(isa) << " tau " << tau;
+      }
+    }
+  }
+  // The drag kicks need the arrays.
+  for (KickKind kind : {KickKind::Drag, KickKind::DragCoriolis}) {
+    Batch b = b0;
+    KickArrays k = b.arrays(0.0);
+    k.fx_ext = k.fy_ext = nullptr;
+    EXPECT_THROW(half_kick_quartic(kind, ocean, k, 0.5, Isa::Baseline), std::logic_error);
+    EXPECT_THROW(half_kick_newton(kind, ocean, k, 0.5), std::logic_error);
   }
 }
 

@@ -93,7 +93,9 @@ TEST_P(NeighborCases, EqualsBruteForceAtBuild) {
   for (const void* a : {static_cast<const void*>(nl.pairs().i.data()),
                         static_cast<const void*>(nl.pairs().j.data()),
                         static_cast<const void*>(nl.pairs().shift_x.data())}) {
-    if (a) EXPECT_EQ(reinterpret_cast<std::uintptr_t>(a) % kCacheLine, 0u);
+    if (a) {
+      EXPECT_EQ(reinterpret_cast<std::uintptr_t>(a) % kCacheLine, 0u);
+    }
   }
 }
 
