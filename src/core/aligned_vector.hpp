@@ -3,7 +3,7 @@
 // one AVX-512 vector). The element store's fields, the pair list and the hooke contact's
 // per-pair arrays use it. The allocator's own alignment is 16 bytes, so each array of a run
 // started at its own offset within a cache line, and the P1 pair loop at 1M elements ran
-// 9-10 % slower than with every array aligned (docs/results/mpi.md, "Cache-line aligned
+// about 10 % slower than with every array aligned (docs/results/mpi.md, "Cache-line aligned
 // arrays").
 #include <cstddef>
 #include <new>
@@ -20,6 +20,7 @@ struct CacheLineAllocator {
   template <class U>
   CacheLineAllocator(const CacheLineAllocator<U>&) noexcept {}
   T* allocate(std::size_t n) {
+    if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_array_new_length();
     return static_cast<T*>(::operator new (n * sizeof(T), std::align_val_t{kCacheLine}));
   }
   void deallocate(T* p, std::size_t) noexcept {
