@@ -176,8 +176,8 @@ class HookeContact : public ContactModel {
     PairHistory::State history;
   };
   State state() const {
-    auto v = [](const AlignedVector<double>& a) { return std::vector<double>(a.begin(), a.end()); };
-    return {tracking_, v(xi_x_), v(xi_y_), v(m_eff_), history_.state()};
+    return {tracking_, to_std_vector(xi_x_), to_std_vector(xi_y_), to_std_vector(m_eff_),
+            history_.state()};
   }
   void restore(State s) {
     tracking_ = s.tracking;

@@ -35,4 +35,10 @@ struct CacheLineAllocator {
 template <class T>
 using AlignedVector = std::vector<T, CacheLineAllocator<T>>;
 
+/// A plain std::vector copy (restart bundles and test records hold plain vectors).
+template <class T>
+std::vector<T> to_std_vector(const AlignedVector<T>& a) {
+  return std::vector<T>(a.begin(), a.end());
+}
+
 }  // namespace floes

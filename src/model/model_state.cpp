@@ -35,10 +35,6 @@ template <class T, class A>
 std::vector<std::int64_t> to_int64(const std::vector<T, A>& v) {
   return std::vector<std::int64_t>(v.begin(), v.end());
 }
-template <class A>
-std::vector<double> to_std(const std::vector<double, A>& v) {
-  return std::vector<double>(v.begin(), v.end());
-}
 
 /// Reads entries of a bundle, every failure a floes::Error naming the entry.
 class BundleReader {
@@ -274,7 +270,7 @@ void Model::save_state(StateBundle& s) const {
   // Elements, every field in the store's current order.
   for (int f = 0; f < kFieldCount; ++f) {
     s.reals["element." + std::string(field_name(static_cast<Field>(f)))] =
-        to_std(elements_.field(static_cast<Field>(f)));
+        to_std_vector(elements_.field(static_cast<Field>(f)));
   }
   s.integers["element.kind"] = to_int64(elements_.kind);
   s.integers["element.id"] = elements_.id;
@@ -337,8 +333,8 @@ void Model::save_state(StateBundle& s) const {
     const NeighborList::State n = neighbors_->state();
     s.integers["neighbors.i"] = to_int64(n.pairs.i);
     s.integers["neighbors.j"] = to_int64(n.pairs.j);
-    s.reals["neighbors.shift_x"] = to_std(n.pairs.shift_x);
-    s.reals["neighbors.shift_y"] = to_std(n.pairs.shift_y);
+    s.reals["neighbors.shift_x"] = to_std_vector(n.pairs.shift_x);
+    s.reals["neighbors.shift_y"] = to_std_vector(n.pairs.shift_y);
     s.integers["neighbors.shifted_begin"] = {static_cast<std::int64_t>(n.pairs.shifted_begin)};
     s.reals["neighbors.x0"] = n.x0;
     s.reals["neighbors.y0"] = n.y0;

@@ -111,7 +111,7 @@ RunOut run_plate(Isa isa, double zeta_b, int steps, double tau = 20.0, double sc
     c.after_substep(e, pairs, s.domain, dt);
     kick(0.5 * dt);
   }
-  auto v = [](const AlignedVector<double>& a) { return std::vector<double>(a.begin(), a.end()); };
+  const auto v = [](const AlignedVector<double>& a) { return to_std_vector(a); };
   RunOut o{v(e.fx),    v(e.fy),    v(e.torque),    v(e.x),         v(e.y), v(e.vx),         v(e.vy),
            v(e.theta), v(e.omega), c.bonds().chi1, c.bonds().chi2, {},     c.bonds().intact};
   for (const BondBreakEvent& ev : c.bonds().events()) {

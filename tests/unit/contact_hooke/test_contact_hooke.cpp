@@ -303,8 +303,8 @@ TEST(HookeContact, EveryInstructionSetGivesTheSameBits) {
       }
     }
     EXPECT_LT(nl.pairs().shifted_begin, nl.pairs().size());
-    auto v = [](const AlignedVector<double>& a) { return std::vector<double>(a.begin(), a.end()); };
-    return Out{v(e.fx), v(e.fy), v(e.torque), v(c.spring_x()), v(c.spring_y())};
+    return Out{to_std_vector(e.fx), to_std_vector(e.fy), to_std_vector(e.torque),
+               to_std_vector(c.spring_x()), to_std_vector(c.spring_y())};
   };
   auto same_bits = [](const std::vector<double>& a, const std::vector<double>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
