@@ -5,6 +5,12 @@
 // started at its own offset within a cache line, and the P1 pair loop at 1M elements ran
 // about 10 % slower than with every array aligned (docs/results/mpi.md, "Cache-line aligned
 // arrays").
+//
+// Blocks of kHugeBlockBytes or more are mapped on their own, aligned to a 2 MiB page, and
+// advised as transparent huge pages (Linux; where the kernel lets a process ask, i.e. THP
+// "madvise" or "always"). Filling fresh 4 KiB pages cost ~20 us a page on a virtual machine:
+// the first opening of a decomposed window at 1M elements took 0.9-1.4 s, and 0.5-0.6 s with
+// huge pages (docs/results/mpi.md, "Huge pages for the large arrays").
 #include <cstddef>
 #include <new>
 #include <vector>
@@ -12,6 +18,16 @@
 namespace floes {
 
 inline constexpr std::size_t kCacheLine = 64;
+inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
+inline constexpr std::size_t kHugeBlockBytes = std::size_t{4} << 20;
+
+namespace detail {
+/// A block of `bytes` (>= kHugeBlockBytes) on a huge-page boundary, advised for huge pages;
+/// throws std::bad_alloc when the system has no memory for it.
+void* allocate_huge(std::size_t bytes);
+/// Returns a block of allocate_huge(bytes) to the system.
+void deallocate_huge(void* p, std::size_t bytes) noexcept;
+}  // namespace detail
 
 template <class T>
 struct CacheLineAllocator {
@@ -21,10 +37,16 @@ struct CacheLineAllocator {
   CacheLineAllocator(const CacheLineAllocator<U>&) noexcept {}
   T* allocate(std::size_t n) {
     if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_array_new_length();
-    return static_cast<T*>(::operator new (n * sizeof(T), std::align_val_t{kCacheLine}));
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes >= kHugeBlockBytes) return static_cast<T*>(detail::allocate_huge(bytes));
+    return static_cast<T*>(::operator new (bytes, std::align_val_t{kCacheLine}));
   }
-  void deallocate(T* p, std::size_t) noexcept {
-    ::operator delete (p, std::align_val_t{kCacheLine});
+  void deallocate(T* p, std::size_t n) noexcept {
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes >= kHugeBlockBytes)
+      detail::deallocate_huge(p, bytes);
+    else
+      ::operator delete (p, std::align_val_t{kCacheLine});
   }
   template <class U>
   bool operator==(const CacheLineAllocator<U>&) const noexcept {
