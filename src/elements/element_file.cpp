@@ -9,47 +9,61 @@
 #include <map>
 #include <numeric>
 #include <sstream>
+#include <string_view>
 
+#include "core/aligned_vector.hpp"
 #include "core/error.hpp"
 
 namespace floes {
 
 namespace {
 
-std::string read_text(const std::string& path, const char* what) {
-  std::ifstream in(path, std::ios::binary);
+// The whole file in one buffer, sized once and (when large) in huge pages: a 1M-element file
+// is ~140 MB, and growing a string stream's buffer, then copying it out, faulted in three
+// times that in 4 KiB pages.
+AlignedVector<char> read_text(const std::string& path, const char* what) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) {
     throw InputError(path + ": cannot open " + what + " (check packing.file or the path given)");
   }
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  const std::streamoff size = in.tellg();
+  AlignedVector<char> text(size > 0 ? static_cast<std::size_t>(size) : 0);
+  in.seekg(0);
+  if (size > 0 && !in.read(text.data(), size)) throw InputError(path + ": cannot read " + what);
+  return text;
 }
 
-std::vector<std::string> split_lines(const std::string& text) {
-  std::vector<std::string> lines;
+std::string_view view(const AlignedVector<char>& text) {
+  return {text.data(), text.size()};
+}
+
+/// The lines of `text` (views into it, without the '\r' of a CRLF ending).
+std::vector<std::string_view> split_lines(std::string_view text) {
+  std::vector<std::string_view> lines;
+  lines.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
   std::size_t p = 0;
   while (p <= text.size()) {
     std::size_t e = text.find('\n', p);
-    if (e == std::string::npos) e = text.size();
-    std::string l = text.substr(p, e - p);
-    if (!l.empty() && l.back() == '\r') l.pop_back();
-    lines.push_back(std::move(l));
+    if (e == std::string_view::npos) e = text.size();
+    std::string_view l = text.substr(p, e - p);
+    if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+    lines.push_back(l);
     p = e + 1;
   }
   return lines;
 }
 
-/// Fields separated by commas and/or white space.
-std::vector<std::string> split_fields(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
+/// Fields separated by commas and/or white space, into `out` (views into `line`).
+void split_fields(std::string_view line, std::vector<std::string_view>& out) {
+  out.clear();
+  std::size_t start = 0, len = 0;  // the field being read: line[start, start + len)
   bool pending_comma = false;
-  for (char ch : line) {
+  for (std::size_t k = 0; k < line.size(); ++k) {
+    const char ch = line[k];
     if (ch == ',' || ch == ' ' || ch == '\t') {
-      if (!cur.empty()) {
-        out.push_back(cur);
-        cur.clear();
+      if (len > 0) {
+        out.push_back(line.substr(start, len));
+        len = 0;
         pending_comma = false;
       }
       if (ch == ',') {
@@ -57,24 +71,24 @@ std::vector<std::string> split_fields(const std::string& line) {
         pending_comma = true;
       }
     } else {
-      cur.push_back(ch);
+      if (len == 0) start = k;
+      ++len;
       pending_comma = false;
     }
   }
-  if (!cur.empty()) out.push_back(cur);
-  return out;
+  if (len > 0) out.push_back(line.substr(start, len));
 }
 
-std::string strip_comment(const std::string& line) {
+std::string_view strip_comment(std::string_view line) {
   const std::size_t h = line.find('#');
-  return h == std::string::npos ? line : line.substr(0, h);
+  return h == std::string_view::npos ? line : line.substr(0, h);
 }
 
-bool blank(const std::string& s) {
+bool blank(std::string_view s) {
   return std::all_of(s.begin(), s.end(), [](char c) { return c == ' ' || c == '\t'; });
 }
 
-bool parse_double(const std::string& s, double& v) {
+bool parse_double(std::string_view s, double& v) {
   const char* b = s.data();
   const char* e = b + s.size();
   if (b != e && *b == '+') ++b;
@@ -82,14 +96,15 @@ bool parse_double(const std::string& s, double& v) {
   return r.ec == std::errc() && r.ptr == e && std::isfinite(v);
 }
 
-bool parse_int(const std::string& s, std::int64_t& v) {
+bool parse_int(std::string_view s, std::int64_t& v) {
   const char* b = s.data();
   const char* e = b + s.size();
   const auto r = std::from_chars(b, e, v);
   return r.ec == std::errc() && r.ptr == e;
 }
 
-std::string lower(std::string s) {
+std::string lower(std::string_view v) {
+  std::string s(v);
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
 }
@@ -100,18 +115,19 @@ constexpr const char* kColumnNames[kColumnCount] = {"x",  "y",  "r",    "thickne
 
 }  // namespace
 
-ElementFileData parse_element_file(const std::string& text, const std::string& source) {
-  const std::vector<std::string> lines = split_lines(text);
+ElementFileData parse_element_file(std::string_view text, const std::string& source) {
+  const std::vector<std::string_view> lines = split_lines(text);
+  std::vector<std::string_view> f;  // the fields of a line, reused
   std::vector<int> col_of(kColumnCount, -1);
   std::size_t ncols = 0;
   std::size_t header_line = 0;
   ElementFileData data;
   ElementColumns& c = data.columns;
   for (std::size_t ln = 0; ln < lines.size(); ++ln) {
-    const std::string body = strip_comment(lines[ln]);
+    const std::string_view body = strip_comment(lines[ln]);
     if (blank(body)) continue;
-    const std::vector<std::string> f = split_fields(body);
-    const std::string where = source + ":" + std::to_string(ln + 1) + ": ";
+    split_fields(body, f);
+    const auto where = [&] { return source + ":" + std::to_string(ln + 1) + ": "; };
     if (header_line == 0) {
       header_line = ln + 1;
       ncols = f.size();
@@ -120,17 +136,19 @@ ElementFileData parse_element_file(const std::string& text, const std::string& s
         const auto* it = std::find_if(std::begin(kColumnNames), std::end(kColumnNames),
                                       [&](const char* n) { return name == n; });
         if (it == std::end(kColumnNames)) {
-          throw InputError(where + "unknown column '" + f[k] +
+          throw InputError(where() + "unknown column '" + std::string(f[k]) +
                            "' in the header (columns: x, y, r, thickness [required], "
                            "snow_depth, vx, vy, kind, area)");
         }
         const int id = static_cast<int>(it - std::begin(kColumnNames));
-        if (col_of[id] >= 0) throw InputError(where + "column '" + f[k] + "' appears twice");
+        if (col_of[id] >= 0) {
+          throw InputError(where() + "column '" + std::string(f[k]) + "' appears twice");
+        }
         col_of[id] = static_cast<int>(k);
       }
       for (int id : {kX, kY, kR, kThickness}) {
         if (col_of[id] < 0) {
-          throw InputError(where + "the header lacks the required column '" +
+          throw InputError(where() + "the header lacks the required column '" +
                            std::string(kColumnNames[id]) +
                            "' (required: x, y, r, thickness; first non-comment line)");
         }
@@ -138,7 +156,7 @@ ElementFileData parse_element_file(const std::string& text, const std::string& s
       continue;
     }
     if (f.size() != ncols) {
-      throw InputError(where + "expected " + std::to_string(ncols) +
+      throw InputError(where() + "expected " + std::to_string(ncols) +
                        " fields (as in the header "
                        "on line " +
                        std::to_string(header_line) + "), found " + std::to_string(f.size()));
@@ -147,7 +165,7 @@ ElementFileData parse_element_file(const std::string& text, const std::string& s
     ElementKind kind = ElementKind::Mobile;
     for (int id = 0; id < kColumnCount; ++id) {
       if (col_of[id] < 0) continue;
-      const std::string& s = f[static_cast<std::size_t>(col_of[id])];
+      const std::string_view s = f[static_cast<std::size_t>(col_of[id])];
       if (id == kKind) {
         const std::string k = lower(s);
         if (k == "mobile" || k == "0") {
@@ -155,22 +173,23 @@ ElementFileData parse_element_file(const std::string& text, const std::string& s
         } else if (k == "fixed" || k == "1") {
           kind = ElementKind::Fixed;
         } else {
-          throw InputError(where + "column 'kind': '" + s + "' is not mobile, fixed, 0 or 1");
+          throw InputError(where() + "column 'kind': '" + std::string(s) +
+                           "' is not mobile, fixed, 0 or 1");
         }
         continue;
       }
       if (!parse_double(s, v[id])) {
-        throw InputError(where + "column '" + kColumnNames[id] + "': cannot read '" + s +
-                         "' as a number");
+        throw InputError(where() + "column '" + kColumnNames[id] + "': cannot read '" +
+                         std::string(s) + "' as a number");
       }
     }
-    if (!(v[kR] > 0)) throw InputError(where + "column 'r': radius must be positive");
-    if (v[kThickness] < 0) throw InputError(where + "column 'thickness': must not be negative");
+    if (!(v[kR] > 0)) throw InputError(where() + "column 'r': radius must be positive");
+    if (v[kThickness] < 0) throw InputError(where() + "column 'thickness': must not be negative");
     if (col_of[kSnowDepth] >= 0 && v[kSnowDepth] < 0) {
-      throw InputError(where + "column 'snow_depth': must not be negative");
+      throw InputError(where() + "column 'snow_depth': must not be negative");
     }
     if (col_of[kArea] >= 0 && !(v[kArea] > 0)) {
-      throw InputError(where + "column 'area': must be positive");
+      throw InputError(where() + "column 'area': must be positive");
     }
     data.discs.push(v[kX], v[kY], v[kR]);
     c.thickness.push_back(v[kThickness]);
@@ -187,7 +206,7 @@ ElementFileData parse_element_file(const std::string& text, const std::string& s
 }
 
 ElementFileData read_element_file(const std::string& path) {
-  return parse_element_file(read_text(path, "element file"), path);
+  return parse_element_file(view(read_text(path, "element file")), path);
 }
 
 void write_element_file(const std::string& path, const Packing& discs, const ElementColumns& c,
@@ -224,7 +243,9 @@ void write_element_file(const std::string& path, const Packing& discs, const Ele
 }
 
 LammpsData read_lammps_data(const std::string& path) {
-  const std::vector<std::string> lines = split_lines(read_text(path, "LAMMPS data file"));
+  const AlignedVector<char> text = read_text(path, "LAMMPS data file");
+  const std::vector<std::string_view> lines = split_lines(view(text));
+  std::vector<std::string_view> f;  // the fields of a line, reused
   LammpsData d;
   std::int64_t natoms = -1;
   bool have_x = false, have_y = false;
@@ -232,20 +253,21 @@ LammpsData read_lammps_data(const std::string& path) {
   auto where = [&](std::size_t l) { return path + ":" + std::to_string(l + 1) + ": "; };
   // Header: counts and box, up to the first section title (a line starting with a letter).
   for (; ln < lines.size(); ++ln) {
-    const std::string body = strip_comment(lines[ln]);
+    const std::string_view body = strip_comment(lines[ln]);
     if (blank(body)) continue;
-    const std::vector<std::string> f = split_fields(body);
+    split_fields(body, f);
     if (std::isalpha(static_cast<unsigned char>(f[0][0]))) break;
     const auto num = [&](std::size_t k) {
       double v;
       if (k >= f.size() || !parse_double(f[k], v)) {
-        throw InputError(where(ln) + "cannot read the header line '" + lines[ln] + "'");
+        throw InputError(where(ln) + "cannot read the header line '" + std::string(lines[ln]) +
+                         "'");
       }
       return v;
     };
     if (f.size() == 2 && f[1] == "atoms") {
       if (!parse_int(f[0], natoms) || natoms < 0) {
-        throw InputError(where(ln) + "bad atom count '" + f[0] + "'");
+        throw InputError(where(ln) + "bad atom count '" + std::string(f[0]) + "'");
       }
     } else if (f.size() == 4 && f[2] == "xlo" && f[3] == "xhi") {
       d.xlo = num(0);
@@ -277,10 +299,10 @@ LammpsData read_lammps_data(const std::string& path) {
   std::string section;
   std::size_t atoms_line = 0;
   for (; ln < lines.size(); ++ln) {
-    const std::string& raw = lines[ln];
-    const std::string body = strip_comment(raw);
+    const std::string_view raw = lines[ln];
+    const std::string_view body = strip_comment(raw);
     if (blank(body)) continue;
-    const std::vector<std::string> f = split_fields(body);
+    split_fields(body, f);
     if (std::isalpha(static_cast<unsigned char>(f[0][0]))) {
       section = body.substr(0, body.find_last_not_of(" \t") + 1);
       section = section.substr(section.find_first_not_of(" \t"));
@@ -288,7 +310,7 @@ LammpsData read_lammps_data(const std::string& path) {
         atoms_line = ln;
         const std::size_t h = raw.find('#');
         if (h != std::string::npos) {
-          std::string style = raw.substr(h + 1);
+          std::string style(raw.substr(h + 1));
           style.erase(0, style.find_first_not_of(" \t"));
           style.erase(style.find_last_not_of(" \t") + 1);
           if (style != "sphere") {
@@ -312,11 +334,11 @@ LammpsData read_lammps_data(const std::string& path) {
       if (!parse_int(f[0], a.id) || !parse_int(f[1], type) || !parse_double(f[2], a.diameter) ||
           !parse_double(f[3], a.density) || !parse_double(f[4], a.x) || !parse_double(f[5], a.y) ||
           !parse_double(f[6], z)) {
-        throw InputError(where(ln) + "cannot read the atom line '" + raw + "'");
+        throw InputError(where(ln) + "cannot read the atom line '" + std::string(raw) + "'");
       }
       if (!(a.diameter > 0)) {
-        throw InputError(where(ln) + "atom " + f[0] + " has diameter " + f[2] +
-                         "; discs need a positive diameter");
+        throw InputError(where(ln) + "atom " + std::string(f[0]) + " has diameter " +
+                         std::string(f[2]) + "; discs need a positive diameter");
       }
       a.type = static_cast<int>(type);
       atoms.push_back(a);
@@ -331,7 +353,9 @@ LammpsData read_lammps_data(const std::string& path) {
       double v[6];
       bool ok = parse_int(f[0], id);
       for (int k = 0; k < 6 && ok; ++k) ok = parse_double(f[static_cast<std::size_t>(k) + 1], v[k]);
-      if (!ok) throw InputError(where(ln) + "cannot read the velocity line '" + raw + "'");
+      if (!ok) {
+        throw InputError(where(ln) + "cannot read the velocity line '" + std::string(raw) + "'");
+      }
       vel[id] = {v[0], v[1], v[5]};
     }
   }

@@ -3,6 +3,7 @@
 // docs/user-guide-elements.md) and LAMMPS data files (atom_style sphere).
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "elements/packing.hpp"
@@ -24,7 +25,7 @@ struct ElementFileData {
 ElementFileData read_element_file(const std::string& path);
 
 /// The same from text; `source` names it in messages.
-ElementFileData parse_element_file(const std::string& text, const std::string& source);
+ElementFileData parse_element_file(std::string_view text, const std::string& source);
 
 /// Write discs and columns as an element file that read_element_file reads back exactly
 /// (17 significant digits). Columns that are empty are left out, except thickness, which

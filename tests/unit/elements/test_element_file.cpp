@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "core/aligned_vector.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "elements/element_file.hpp"
@@ -53,6 +54,33 @@ TEST(ElementFile, ReadsCsvAndWhitespaceWithOptionalColumns) {
   ASSERT_EQ(d.columns.kind.size(), 3u);
   EXPECT_EQ(d.columns.kind[1], ElementKind::Fixed);
   EXPECT_EQ(d.columns.kind[2], ElementKind::Mobile);
+}
+
+TEST(ElementFile, ReadsCrlfEndingsAndEmptyFieldsAsFields) {
+  const ElementFileData d =
+      parse_element_file("x,y,r,thickness\r\n1,2,0.5,1\r\n3,4,0.25,2", "a.csv");
+  ASSERT_EQ(d.discs.size(), 2u);
+  EXPECT_EQ(d.columns.thickness[0], 1.0);  // not "1\r"
+  EXPECT_EQ(d.discs.r[1], 0.25);           // the last line, without a newline
+  const std::string e = error_of("x,y,r,thickness\n1,,0.5,1\n");
+  EXPECT_NE(e.find("ice.csv:2:"), std::string::npos) << e;
+  EXPECT_NE(e.find("column 'y': cannot read ''"), std::string::npos) << e;
+}
+
+TEST(ElementFile, ReadsALargeFileWhole) {
+  // ~6.5 MB: read in one buffer of huge pages (core/aligned_vector.hpp); every line arrives.
+  constexpr int kLines = 200000;
+  std::string text = "x y r thickness\n";
+  for (int k = 0; k < kLines; ++k)
+    text += std::to_string(k) + " " + std::to_string(-k) + " 0.5 1.25 # element\n";
+  ASSERT_GT(text.size(), kHugeBlockBytes);
+  const std::string path = write_temp("floes_large_elements.txt", text);
+  const ElementFileData d = read_element_file(path);
+  ASSERT_EQ(d.discs.size(), static_cast<std::size_t>(kLines));
+  EXPECT_EQ(d.discs.x[kLines - 1], kLines - 1.0);
+  EXPECT_EQ(d.discs.y[kLines - 1], 1.0 - kLines);
+  EXPECT_EQ(d.columns.thickness[kLines / 2], 1.25);
+  std::remove(path.c_str());
 }
 
 TEST(ElementFile, ErrorsNameFileAndLine) {
