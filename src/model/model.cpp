@@ -24,15 +24,10 @@ namespace floes {
 
 namespace {
 using StageClock = std::chrono::steady_clock;
-constexpr int kBalanceCheck = 50;  // sub-steps between two balance checks in a window
 // A window reopening without a rebuild keeps the last plan while its blocks' largest share of
 // the current work is within this fraction of the mean: 1 % of a coupling step's dynamics
 // against planning afresh (~0.7 % of P1's 300 sub-steps at 1M elements on 2 ranks).
 constexpr double kReplanSlack = 0.01;
-// Busy seconds a window must have run on every rank before its times steer the blocks: over
-// shorter spans the host's jitter (5-10 % between two 30 ms spans of the same work) drowns a
-// 3 % imbalance.
-constexpr double kMinBusySeconds = 0.5;
 // What a closing window learns counts fully from this many busy seconds on every rank, and
 // in proportion below (windows between two rebuilds can be a few milliseconds long).
 constexpr double kLearnBusySeconds = 0.05;
@@ -999,29 +994,21 @@ bool Model::rebalance_pays(int substeps_left) {
                           : w.plan_seconds;
   const std::vector<double> mine = {busy - w.busy_open, plan, last_close_seconds_};
   const std::vector<double> t = comm_.allgatherv(mine);  // the same values on every rank
-  double mx = 0, mn = t.empty() ? 0 : t[0], sum = 0, open = 0;
-  double close = t.size() > 2 ? t[2] : 0;
-  int slowest = 0;
+  std::vector<double> busy_all;
+  double open = 0, close = t.size() > 2 ? t[2] : 0;
   for (std::size_t r = 0; r + 2 < t.size(); r += 3) {
-    if (t[r] > mx) mx = t[r], slowest = static_cast<int>(r / 3);
-    mn = std::min(mn, t[r]);
-    sum += t[r];
+    busy_all.push_back(t[r]);
     open = std::max(open, t[r + 1]);
     // A close starts with a collective: the ranks that came early wait there for the last
     // one, and would have waited as long at the next halo. The last one's time is the cost.
     close = std::min(close, t[r + 2]);
   }
-  const double reopen = open + close;
-  if (mn < kMinBusySeconds) return rebalance_always_;
-  const double mean = sum / comm_.size();
-  // What the slowest rank's lead costs the others over the rest of the step, against
-  // closing and reopening the window (as measured last time). A lead must show at two checks
-  // in a row on the same rank: one check's lead is as often host jitter as load.
-  const double loss = (mx - mean) / static_cast<double>(w.substeps) * substeps_left;
-  const bool lead = mx > 1.03 * mean;
-  const bool persistent = lead && w.slowest_last == slowest;
-  w.slowest_last = lead ? slowest : -1;
-  return rebalance_always_ || (persistent && loss > 4.0 * reopen);
+  // The rule (parallel/decomposition.hpp) against closing and reopening the window, as
+  // measured last time.
+  const BalanceVerdict v =
+      balance_verdict(busy_all, open + close, w.substeps, substeps_left, w.slowest_last);
+  w.slowest_last = v.leader;
+  return rebalance_always_ || v.rebalance;
 }
 
 void Model::halo_max(const std::vector<AlignedVector<double>*>& arrays, double* vmax) {

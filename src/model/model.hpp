@@ -260,8 +260,9 @@ class Model {
   /// Seconds of this rank's dynamics outside halo messages and waits (forces + integrate).
   double busy_seconds() const { return times_.forces + times_.integrate - times_.halo; }
   /// In a window every kBalanceCheck sub-steps (collective): whether to close and reopen it,
-  /// i.e. whether the same rank's measured lead would cost more, over the rest of the
-  /// coupling step, than four times closing and reopening.
+  /// i.e. whether the slowest rank's measured lead would cost more, over the rest of the
+  /// coupling step, than kRebalanceGain times closing and reopening (the same rank leading
+  /// at two checks in a row) or kRebalanceAtOnce times (at one check).
   bool rebalance_pays(int substeps_left);
   std::vector<std::size_t> rebuild_perm_;  // of the last rebuild, for the owner-change count
   // Configuration resolved once (STYLE rule 2: kernels chosen at initialization).

@@ -49,4 +49,25 @@ double block_imbalance(const std::vector<double>& w, const std::vector<std::size
   return total > 0 ? worst / (total / static_cast<double>(p)) : 1.0;
 }
 
+BalanceVerdict balance_verdict(std::span<const double> busy, double reopen, std::int64_t substeps,
+                               int substeps_left, int leader_last) {
+  BalanceVerdict v;
+  if (busy.empty() || substeps <= 0) return v;
+  double mx = busy[0], mn = busy[0], sum = 0;
+  int slowest = 0;
+  for (std::size_t r = 0; r < busy.size(); ++r) {
+    if (busy[r] > mx) mx = busy[r], slowest = static_cast<int>(r);
+    mn = std::min(mn, busy[r]);
+    sum += busy[r];
+  }
+  const double mean = sum / static_cast<double>(busy.size());
+  const bool lead = mx > (1.0 + kLeadFraction) * mean;
+  v.leader = lead ? slowest : -1;
+  if (!lead || mn < kMinBusySeconds) return v;
+  const double loss = (mx - mean) / static_cast<double>(substeps) * substeps_left;
+  v.rebalance = (leader_last == slowest && loss > kRebalanceGain * reopen) ||
+                loss > kRebalanceAtOnce * reopen;
+  return v;
+}
+
 }  // namespace floes

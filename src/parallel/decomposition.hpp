@@ -8,6 +8,8 @@
 // blocks are then gathered (Comm::allgather_blocks). Because each element's result depends
 // only on that element's inputs, the answer does not depend on the number of ranks.
 #include <cstddef>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 namespace floes {
@@ -25,5 +27,32 @@ std::vector<std::size_t> weighted_block_offsets(const std::vector<double>& w, in
 
 /// max over blocks of the block weight, divided by the mean block weight (1 = balanced).
 double block_imbalance(const std::vector<double>& w, const std::vector<std::size_t>& offsets);
+
+/// The mid-window balance rule, checked every kBalanceCheck sub-steps of a window. A rank
+/// "leads" when its busy time since the window opened exceeds the ranks' mean by more than
+/// kLeadFraction; its lead, kept for the rest of the coupling step, is the loss. A rebalance
+/// (closing and reopening the window with corrected blocks) pays when the loss exceeds
+/// kRebalanceGain times the cost of a reopening and the same rank also led at the check
+/// before, or kRebalanceAtOnce times that cost at one check; not before every rank has been
+/// busy kMinBusySeconds (over shorter spans the host's jitter drowns a 3 % imbalance). A
+/// check too short to act on still records who led. P1 1M on 2 ranks, where one core often
+/// runs 10-40 % slower for a whole run: with checks every 50 sub-steps and four times, most
+/// such runs never rebalanced (docs/results/mpi.md, "An earlier rebalance").
+inline constexpr int kBalanceCheck = 25;
+inline constexpr double kLeadFraction = 0.03;
+inline constexpr double kRebalanceGain = 2.0;
+inline constexpr double kRebalanceAtOnce = 8.0;
+inline constexpr double kMinBusySeconds = 0.5;
+
+struct BalanceVerdict {
+  bool rebalance = false;
+  int leader = -1;  // the rank that led at this check, -1: none (the next check's leader_last)
+};
+
+/// The rule above from every rank's busy seconds since the window opened (busy[r]), the
+/// cost of a reopening (seconds), the sub-steps run in the window and left in the coupling
+/// step, and the rank that led at the last check (-1: none).
+BalanceVerdict balance_verdict(std::span<const double> busy, double reopen, std::int64_t substeps,
+                               int substeps_left, int leader_last);
 
 }  // namespace floes

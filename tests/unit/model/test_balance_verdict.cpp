@@ -1,0 +1,68 @@
+// The mid-window balance rule (parallel/decomposition.hpp, balance_verdict): who leads, and
+// when a lead pays for closing and reopening the window. Reopening costs 0.1 s throughout;
+// the checks are those of a 300-sub-step coupling step (kBalanceCheck = 25).
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "parallel/decomposition.hpp"
+
+namespace floes {
+namespace {
+
+constexpr double kReopen = 0.1;
+
+BalanceVerdict at(const std::vector<double>& busy, int substeps, int leader_last) {
+  return balance_verdict(busy, kReopen, substeps, 300 - substeps, leader_last);
+}
+
+TEST(BalanceVerdict, ALeadUnderThreePerCentIsNone) {
+  const BalanceVerdict v = at({1.00, 1.02}, 50, 1);  // 1 % over the mean
+  EXPECT_EQ(v.leader, -1);
+  EXPECT_FALSE(v.rebalance);
+}
+
+TEST(BalanceVerdict, ATenPerCentLeadPaysAtTheSecondCheckItShowsAt) {
+  // Check 25: mean 0.575, lead 0.025 s, loss 0.025 / 25 * 275 = 0.275 s: above twice a
+  // reopening (0.2 s), below eight times (0.8 s), and no lead before.
+  BalanceVerdict v = at({0.55, 0.60}, 25, -1);
+  EXPECT_EQ(v.leader, 1);
+  EXPECT_FALSE(v.rebalance);
+  // Check 50, the same rank: loss 0.05 / 50 * 250 = 0.25 s > 0.2 s.
+  v = at({1.10, 1.20}, 50, v.leader);
+  EXPECT_EQ(v.leader, 1);
+  EXPECT_TRUE(v.rebalance);
+  // The other rank led before: not the same lead.
+  EXPECT_FALSE(at({1.10, 1.20}, 50, 0).rebalance);
+}
+
+TEST(BalanceVerdict, AFortyPerCentLeadPaysAtOnce) {
+  // mean 0.66, lead 0.11 s, loss 0.11 / 25 * 275 = 1.21 s > 8 x 0.1 s.
+  const BalanceVerdict v = at({0.77, 0.55}, 25, -1);
+  EXPECT_EQ(v.leader, 0);
+  EXPECT_TRUE(v.rebalance);
+}
+
+TEST(BalanceVerdict, AShortWindowRecordsTheLeaderButWaits) {
+  // The fastest rank busy 0.3 s < kMinBusySeconds: no rebalance, however large the lead.
+  const BalanceVerdict v = at({0.30, 0.45}, 25, 1);
+  EXPECT_EQ(v.leader, 1);
+  EXPECT_FALSE(v.rebalance);
+}
+
+TEST(BalanceVerdict, ALeadNearTheEndOfTheStepDoesNotPay) {
+  // Check 275 of 300: mean 6.6, lead 0.6 s, loss 0.6 / 275 * 25 = 0.055 s < 0.2 s.
+  const BalanceVerdict v = balance_verdict(std::vector<double>{6.0, 7.2}, kReopen, 275, 25, 1);
+  EXPECT_EQ(v.leader, 1);
+  EXPECT_FALSE(v.rebalance);
+}
+
+TEST(BalanceVerdict, FourRanks) {
+  // Rank 2 leads: mean 1.075, lead 0.125 s, loss 0.125 / 50 * 250 = 0.625 s > 0.2 s.
+  const BalanceVerdict v = at({1.0, 1.0, 1.2, 1.1}, 50, 2);
+  EXPECT_EQ(v.leader, 2);
+  EXPECT_TRUE(v.rebalance);
+}
+
+}  // namespace
+}  // namespace floes
