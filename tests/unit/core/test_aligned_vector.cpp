@@ -77,7 +77,9 @@ TEST(AlignedVector, LargeBlocksAreAdvisedForHugePages) {
   const std::string mode = thp_mode();
   if (mode != "madvise" && mode != "always") GTEST_SKIP() << "THP mode '" << mode << "'";
   AlignedVector<double> v(kHugeBlockBytes / sizeof(double) + 1, 2.0);
-  EXPECT_EQ(thp_eligible(v.data()), 1);
+  const int eligible = thp_eligible(v.data());
+  if (eligible < 0) GTEST_SKIP() << "no THPeligible line in /proc/self/smaps (kernel < 5.0)";
+  EXPECT_EQ(eligible, 1);
 }
 
 TEST(AlignedVector, FreedLargeBlocksGoBackToTheSystem) {
