@@ -23,9 +23,9 @@ void* allocate_huge(std::size_t bytes) {
   if (m == MAP_FAILED) throw std::bad_alloc();
   const auto base = reinterpret_cast<std::uintptr_t>(m);
   const std::uintptr_t start = (base + kHugePage - 1) / kHugePage * kHugePage;
-  const std::size_t head = start - base, tail = kHugePage - head;
+  const std::size_t head = start - base;  // < kHugePage, so the tail is never empty
   if (head) munmap(m, head);
-  if (tail) munmap(reinterpret_cast<void*>(start + len), tail);
+  munmap(reinterpret_cast<void*>(start + len), kHugePage - head);
   void* p = reinterpret_cast<void*>(start);
   // Advice only: where THP is off ("never") the block keeps 4 KiB pages.
   madvise(p, len, MADV_HUGEPAGE);

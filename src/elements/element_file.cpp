@@ -8,7 +8,6 @@
 #include <fstream>
 #include <map>
 #include <numeric>
-#include <sstream>
 #include <string_view>
 
 #include "core/aligned_vector.hpp"
