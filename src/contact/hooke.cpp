@@ -245,7 +245,7 @@ void HookeContact::add_forces(ElementStore& e, const PairList& pairs, const Doma
 void HookeContact::add_forces_owned(ElementStore& e, const PairList& pairs, const ForceSplit& split,
                                     const Domain&, double dt) {
   check_aligned(pairs);
-  kept_.resize(split.kept);
+  window_pack::resize_growing(kept_, split.kept);
   Kept k{split.late.data(), kept_.data(), 0};
   range_fn<Pass::kOwned>(isa_, false)(params_, e, pairs, 0, split.owned_end, m_eff_.data(),
                                       xi_x_.data(), xi_y_.data(), dt, k);
@@ -260,7 +260,7 @@ void HookeContact::add_forces_owned(ElementStore& e, const PairList& pairs, cons
 void HookeContact::add_forces_ghost(ElementStore& e, const PairList& pairs, const ForceSplit& split,
                                     const Domain&, double dt) {
   check_aligned(pairs);
-  ghost_.resize(split.ghost_pairs);
+  window_pack::resize_growing(ghost_, split.ghost_pairs);
   Kept k{split.late.data(), ghost_.data(), 0};
   const std::size_t sb = pairs.has_shifts() ? pairs.shifted_begin : pairs.size();
   range_fn<Pass::kKeep>(isa_, false)(params_, e, pairs, split.owned_end, sb, m_eff_.data(),

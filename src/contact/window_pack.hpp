@@ -12,13 +12,17 @@
 
 namespace floes::window_pack {
 
-/// Room for n values in v, with 1/16 to spare when it must grow: the windows' arrays are
+/// Room for n values in v, with 1/4 to spare when it must grow: the windows' arrays are
 /// refilled at every opening, and the blocks move by a few elements each time; growing to the
 /// exact size reallocated them at every opening that grew a block (fresh pages: a replanning
-/// opening took 0.3 s instead of 0.07 s at 1M elements on 2 ranks).
+/// opening took 0.3 s instead of 0.07 s at 1M elements on 2 ranks). With 1/16 a rebalance
+/// that moved 10-20 % of a block to the faster rank still reallocated every array of that
+/// rank's window, and the copies into fresh pages doubled what its reopening cost (P1 1M,
+/// 0.27-0.29 s against 0.18-0.19 s with 1/4; docs/results/mpi.md). The room is address
+/// space only: pages are touched as the arrays fill.
 template <class T, class A>
 void reserve_growing(std::vector<T, A>& v, std::size_t n) {
-  if (n > v.capacity()) v.reserve(n + n / 16);
+  if (n > v.capacity()) v.reserve(n + n / 4);
 }
 /// v.resize(n) through reserve_growing.
 template <class T, class A>

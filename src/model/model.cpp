@@ -874,6 +874,8 @@ void Model::open_window() {
   if (bonds)
     for (std::size_t b = 0; b < bonds->size(); ++b) link(bonds->i[b], bonds->j[b]);
   w.element_full.clear();
+  window_pack::reserve_growing(w.element_full,
+                               static_cast<std::size_t>(std::count(local.begin(), local.end(), 1)));
   std::vector<std::int64_t>& local_of = w.local_of;
   local_of.assign(n, -1);
   for (std::size_t k = 0; k < n; ++k) {
@@ -904,6 +906,18 @@ void Model::open_window() {
   pl.clear();
   w.pair_full.clear();
   const bool shifts = fp.has_shifts();
+  {  // Room first for about this block's share of the pairs: a block that grew by a rebalance
+     // reallocated these arrays as they filled, into fresh pages (docs/results/mpi.md).
+    const std::size_t np =
+        static_cast<std::size_t>(static_cast<double>(fp.size()) * (1.0 + 1.0 / 16) *
+                                 static_cast<double>(off[me + 1] - off[me]) /
+                                 static_cast<double>(std::max<std::size_t>(n, 1)));
+    window_pack::reserve_growing(pl.i, np);
+    window_pack::reserve_growing(pl.j, np);
+    window_pack::reserve_growing(w.pair_full, np);
+    if (shifts)
+      for (auto* v : {&pl.shift_x, &pl.shift_y}) window_pack::reserve_growing(*v, np);
+  }
   for (std::size_t k = 0; k < fp.size(); ++k) {
     if (k == fp.shifted_begin) pl.shifted_begin = pl.size();
     if (owner[fp.i[k]] != me && owner[fp.j[k]] != me) continue;

@@ -12,6 +12,7 @@
 #include "contact/force_split.hpp"
 #include "contact/hooke.hpp"
 #include "contact/window_pack.hpp"
+#include "core/aligned_vector.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
 #include "model/integrator.hpp"
@@ -488,6 +489,35 @@ TEST(WindowPack, PutSelectedIsPutVectorOfTheSelection) {
     EXPECT_EQ(std::signbit(a_r[q]), std::signbit(a_s[q]));
   EXPECT_EQ(r.get_vector<double>(), b_s);
   EXPECT_TRUE(r.done());
+}
+
+// A window's arrays grow with a quarter to spare: a rebalance that hands a rank up to a
+// quarter more elements refills them in place (no reallocation into fresh pages), and a block
+// that shrinks keeps its storage.
+TEST(WindowPack, GrowingLeavesRoomForARebalance) {
+  AlignedVector<double> v;
+  window_pack::resize_growing(v, 1000);
+  EXPECT_EQ(v.size(), 1000u);
+  EXPECT_GE(v.capacity(), 1250u);
+  const double* at = v.data();
+  window_pack::resize_growing(v, 1250);
+  EXPECT_EQ(v.data(), at);
+  window_pack::resize_growing(v, 600);
+  EXPECT_EQ(v.data(), at);
+  std::vector<std::uint32_t> idx(1250);
+  std::iota(idx.begin(), idx.end(), 0u);
+  std::vector<double> src(1250);
+  std::iota(src.begin(), src.end(), 0.5);
+  window_pack::gather(src, idx, v);
+  EXPECT_EQ(v.data(), at);
+  EXPECT_EQ(v[1249], 1249.5);
+  window_pack::resize_growing(v, 1251);  // past the room: grows again, with room again
+  EXPECT_GE(v.capacity(), 1251u + 1251u / 4);
+  EXPECT_EQ(v[1249], 1249.5);
+  std::vector<std::uint32_t> u;
+  window_pack::reserve_growing(u, 400);
+  EXPECT_TRUE(u.empty());
+  EXPECT_GE(u.capacity(), 500u);
 }
 
 // Unpacking reads the arrays in place: the same bits as get_vector, also where an array
