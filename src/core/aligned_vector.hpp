@@ -12,6 +12,7 @@
 // the first opening of a decomposed window at 1M elements took 0.9-1.4 s, and 0.5-0.6 s with
 // huge pages (docs/results/mpi.md, "Huge pages for the large arrays").
 #include <cstddef>
+#include <cstdint>
 #include <new>
 #include <vector>
 
@@ -56,6 +57,18 @@ struct CacheLineAllocator {
 
 template <class T>
 using AlignedVector = std::vector<T, CacheLineAllocator<T>>;
+
+/// How many of the n doubles from p come before the next cache line (0 when p is on one or is
+/// not 8-byte aligned). A sweep over a range that starts inside an aligned array (a rank's
+/// owned block starts after its ghosts) runs this head on its own, so that its vector loop
+/// reads whole lines: started 8 bytes into a line, the kick and drift sweep over 500k
+/// elements took ~50 % longer (docs/results/mpi.md, "Sweeps from a cache line").
+inline std::size_t doubles_to_line(const double* p, std::size_t n) noexcept {
+  const auto a = reinterpret_cast<std::uintptr_t>(p);
+  if (a % sizeof(double) != 0) return 0;
+  const std::size_t head = (kCacheLine - a % kCacheLine) % kCacheLine / sizeof(double);
+  return head < n ? head : n;
+}
 
 /// A plain std::vector copy (restart bundles and test records hold plain vectors).
 template <class T>

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/aligned_vector.hpp"
 #include "core/constants.hpp"
 #include "forcing/ocean_kick.hpp"
 
@@ -23,6 +24,13 @@ double coriolis_parameter(double latitude_deg) {
 void half_kick(KickKind kind, const OceanDragParams& ocean, const KickArrays& a, double tau) {
   // The quartic solver (ocean_kick.cpp): the same implicit equation as the Newton solver,
   // solved to round-off in a fixed number of vectorised steps.
+  // (Each element's kick is its own: splitting the range changes no bit.)
+  const std::size_t head = a.vx ? doubles_to_line(a.vx, a.n) : 0;
+  if (head > 0 && head < a.n) {
+    half_kick_quartic(kind, ocean, a.slice(0, head), tau, kick_isa());
+    half_kick_quartic(kind, ocean, a.slice(head, a.n - head), tau, kick_isa());
+    return;
+  }
   half_kick_quartic(kind, ocean, a, tau, kick_isa());
 }
 

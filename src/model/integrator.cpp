@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "core/aligned_vector.hpp"
 #include "neighbors/isa.hpp"
 
 namespace floes {
@@ -198,9 +199,15 @@ DriftFn drift_fn() {
 double drift_range(ElementStore& e, std::size_t begin, std::size_t end, double dt) {
   // Mobility from the kind array (no inverse masses needed for a drift).
   if (end <= begin) return 0.0;
-  const std::uint64_t most = drift_fn()(
-      e.x.data() + begin, e.y.data() + begin, e.theta.data() + begin, e.vx.data() + begin,
-      e.vy.data() + begin, e.omega.data() + begin, e.kind.data() + begin, end - begin, dt);
+  auto run = [&](std::size_t b, std::size_t count) {
+    return drift_fn()(e.x.data() + b, e.y.data() + b, e.theta.data() + b, e.vx.data() + b,
+                      e.vy.data() + b, e.omega.data() + b, e.kind.data() + b, count, dt);
+  };
+  // The head before the first cache line on its own (aligned_vector.hpp, doubles_to_line).
+  // The bit patterns order like the values, every NaN above: their maximum is the range's.
+  const std::size_t head = doubles_to_line(e.x.data() + begin, end - begin);
+  std::uint64_t most = head > 0 ? run(begin, head) : 0;
+  if (begin + head < end) most = std::max(most, run(begin + head, end - begin - head));
   return dt * std::sqrt(std::bit_cast<double>(most));  // NaN when a speed was NaN
 }
 
@@ -243,8 +250,10 @@ double kick_kick_drift(KickKind kind, const OceanDragParams& ocean, const KickAr
   // 256 elements: the ~14 arrays of a block (28 KB) stay in L1 between the sweeps.
   constexpr std::size_t kBlock = 256;
   double moved = 0.0;
-  for (std::size_t b0 = 0; b0 < k.n; b0 += kBlock) {
-    const std::size_t nb = std::min(kBlock, k.n - b0);
+  // The first block ends at a cache line (aligned_vector.hpp, doubles_to_line).
+  const std::size_t head = doubles_to_line(e.x.data() + begin, k.n);
+  for (std::size_t b0 = 0; b0 < k.n;) {
+    const std::size_t nb = b0 == 0 && head > 0 ? head : std::min(kBlock, k.n - b0);
     const KickArrays b = k.slice(b0, nb);
     half_kick(kind, ocean, b, tau);
     half_kick(kind, ocean, b, tau);
@@ -253,6 +262,7 @@ double kick_kick_drift(KickKind kind, const OceanDragParams& ocean, const KickAr
     // range; a NaN (an unstable step) is kept, as drift_range keeps it.
     const double m = drift_range(e, begin + b0, begin + b0 + nb, dt);
     moved = (m > moved || m != m) ? m : moved;
+    b0 += nb;
   }
   return moved;
 }

@@ -92,5 +92,19 @@ TEST(AlignedVector, FreedLargeBlocksGoBackToTheSystem) {
   EXPECT_LT(vm_size_kb() - before, 64 * 1024);
 }
 
+// The head of a range before its first cache line: what is left of the line, never more than
+// the range, none on a line or at an address that is not 8-byte aligned.
+TEST(AlignedVector, DoublesToTheNextLine) {
+  AlignedVector<double> v(64);
+  EXPECT_EQ(doubles_to_line(v.data(), 64), 0u);
+  EXPECT_EQ(doubles_to_line(v.data() + 1, 63), 7u);
+  EXPECT_EQ(doubles_to_line(v.data() + 5, 59), 3u);
+  EXPECT_EQ(doubles_to_line(v.data() + 8, 56), 0u);
+  EXPECT_EQ(doubles_to_line(v.data() + 17, 0), 0u);
+  EXPECT_EQ(doubles_to_line(v.data() + 1, 2), 2u);  // the whole range is head
+  const auto* odd = reinterpret_cast<const double*>(reinterpret_cast<const char*>(v.data()) + 4);
+  EXPECT_EQ(doubles_to_line(odd, 10), 0u);
+}
+
 }  // namespace
 }  // namespace floes

@@ -154,6 +154,33 @@ TEST(KickKickDrift, IsTwoHalfKicksAndADriftBitForBit) {
   }
 }
 
+// A range that starts inside a cache line is swept as its head (up to the line) and the rest
+// (doubles_to_line): every element gets the bits it gets in a sweep of the whole store,
+// wherever the range starts, for every kick kind.
+TEST(HalfKick, ARangeFromInsideALineGivesTheWholeSweepsBits) {
+  OceanDragParams ocean;
+  for (KickKind kind :
+       {KickKind::Explicit, KickKind::Coriolis, KickKind::Drag, KickKind::DragCoriolis}) {
+    for (std::size_t lo : {std::size_t{1}, std::size_t{3}, std::size_t{7}, std::size_t{8}}) {
+      const std::size_t n = 1000;
+      ElementStore a = random_store(n, 11), b = a;
+      Forcing fa = forcing_of(a, 12), fb = fa;
+      ASSERT_EQ(doubles_to_line(a.vx.data() + lo, n - lo), (8 - lo % 8) % 8);
+      half_kick(kind, ocean, arrays(a, fa), 0.37);
+      half_kick(kind, ocean, arrays(b, fb).slice(lo, n - lo), 0.37);
+      const double ma = drift_range(a, 0, n, 0.74), mb = drift_range(b, lo, n, 0.74);
+      EXPECT_GE(ma, mb);
+      for (Field f : {Field::X, Field::Y, Field::Theta, Field::Vx, Field::Vy, Field::Omega}) {
+        const auto& va = a.field(f);
+        const auto& vb = b.field(f);
+        for (std::size_t k = lo; k < n; ++k)
+          ASSERT_EQ(std::memcmp(&va[k], &vb[k], sizeof(double)), 0)
+              << field_name(f) << " kind " << static_cast<int>(kind) << " lo " << lo << " k " << k;
+      }
+    }
+  }
+}
+
 TEST(KickKickDrift, RefusesTheDragKicks) {
   ElementStore e = random_store(10, 5);
   Forcing f = forcing_of(e, 6);
