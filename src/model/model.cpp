@@ -737,7 +737,9 @@ void Model::run_dynamics(double dt_couple) {
           half_kick(kick_kind_, ocean_, second, 0.5 * dt);
           kick_pending = false;
         }
-        close_window();              // learns the measured balance
+        rebalancing_ = true;
+        close_window();  // learns the ranks' speeds
+        rebalancing_ = false;
         rebuild_perm_.assign(n, 0);  // same order: count the owner changes of the new blocks
         std::iota(rebuild_perm_.begin(), rebuild_perm_.end(), std::size_t{0});
         open_window();
@@ -811,7 +813,13 @@ void Model::open_window() {
     if (balance_.size() != n) balance_.assign(n, 1.0);  // elements came or went: start over
     for (std::size_t k = 0; k < n; ++k) work[k] *= balance_[k];
   }
-  const std::vector<std::size_t> off = weighted_block_offsets(work, nr);
+  // With ranks of measured speed, block r gets the share 1 / speed[r] of the work.
+  std::vector<double> share;
+  if (static_cast<int>(rank_speed_.size()) == nr &&
+      std::any_of(rank_speed_.begin(), rank_speed_.end(), [](double v) { return v != 1.0; }))
+    for (const double v : rank_speed_) share.push_back(1.0 / v);
+  const std::vector<std::size_t> off =
+      share.empty() ? weighted_block_offsets(work, nr) : weighted_block_offsets(work, share);
   // The plan of the last window (blocks, ghosts, halo lists, local pairs and their force
   // split) still holds when no rebuild, rebalance or restart came since it was made: a window
   // that reopens at the next coupling step keeps it, unless the blocks it fixes carry more
@@ -825,9 +833,10 @@ void Model::open_window() {
               w.plan_bond_version == bond_version && w.offsets.size() == off.size();
   if (keep && off != w.offsets) {
     double most = 0, all = 0;
-    for (int r = 0; r < nr; ++r) {
+    for (int r = 0; r < nr; ++r) {  // each block's time: its work at its rank's speed
       double wr = 0;
       for (std::size_t k = w.offsets[r]; k < w.offsets[r + 1]; ++k) wr += work[k];
+      if (!share.empty()) wr /= share[r];
       most = std::max(most, wr);
       all += wr;
     }
@@ -1133,10 +1142,13 @@ void Model::close_window() {
   if (measured_balance_ && balance_.size() == elements_.size()) {
     const std::vector<double> t =
         comm_.allgatherv(std::vector<double>{busy_seconds() - w.busy_open, w.work_owned});
+    // The time each rank was expected to take is its work at its speed (rank_speed_).
+    const int nr = comm_.size();
+    if (static_cast<int>(rank_speed_.size()) != nr) rank_speed_.assign(nr, 1.0);
     double busy = 0, work = 0, least = t.empty() ? 0 : t[0];
     for (std::size_t r = 0; r + 1 < t.size(); r += 2) {
       busy += t[r];
-      work += t[r + 1];
+      work += t[r + 1] * rank_speed_[r / 2];
       least = std::min(least, t[r]);
     }
     // A window's times count in proportion to its length: a short window (a few busy
@@ -1145,13 +1157,24 @@ void Model::close_window() {
     // builds up (a damped geometric mean).
     const double weight =
         rebalance_always_ ? 1.0 : std::min(1.0, std::max(least, 0.0) / kLearnBusySeconds);
+    // A window closed for a mid-window rebalance puts what it measured on the ranks (the
+    // lead came within this window: the host's), any other on the elements it measured.
     if (t.size() > 1 && weight > 0 && busy > 0 && work > 0) {
-      for (int r = 0; r < comm_.size(); ++r) {
-        const double bt = t[2 * r], wk = t[2 * r + 1];
+      for (int r = 0; r < nr; ++r) {
+        const double bt = t[2 * r], wk = t[2 * r + 1] * rank_speed_[r];
         if (!(wk > 0) || !(bt > 0)) continue;
         const double f = std::pow(std::clamp((bt / wk) / (busy / work), 0.5, 2.0), weight);
+        if (rebalancing_) {
+          rank_speed_[r] = std::clamp(rank_speed_[r] * f, 0.125, 8.0);
+          continue;
+        }
         for (std::size_t k = w.offsets[r]; k < w.offsets[r + 1]; ++k)
           balance_[k] = std::clamp(balance_[k] * f, 0.125, 8.0);
+      }
+      if (rebalancing_) {  // only their ratios count: kept about 1, away from the clamps
+        double mean = 0;
+        for (const double v : rank_speed_) mean += v / nr;
+        for (double& v : rank_speed_) v /= mean;
       }
     }
   }

@@ -257,6 +257,13 @@ class Model {
   // Per element (aligned with elements_): the correction of its modelled work learnt from the
   // ranks' measured busy time per unit of work (1 = the cost model as it stands).
   std::vector<double> balance_;
+  // Per rank: its time per unit of corrected work against the ranks' mean, learnt from the
+  // lead that set off a mid-window rebalance (empty: 1 for every rank). A lead inside one
+  // window is the host's (a slower core), not the elements': put on the elements, as
+  // balance_ is, the elements handed to the faster rank kept the slow rank's factor and the
+  // new blocks fell short of equal times (docs/results/mpi.md, "Rebalances that land").
+  std::vector<double> rank_speed_;
+  bool rebalancing_ = false;  // the window closes for a mid-window rebalance
   /// Seconds of this rank's dynamics outside halo messages and waits (forces + integrate).
   double busy_seconds() const { return times_.forces + times_.integrate - times_.halo; }
   /// In a window every kBalanceCheck sub-steps (collective): whether to close and reopen it,

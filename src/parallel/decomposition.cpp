@@ -1,6 +1,7 @@
 #include "parallel/decomposition.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.hpp"
 
@@ -19,22 +20,55 @@ int block_of(const std::vector<std::size_t>& off, std::size_t k) {
   return static_cast<int>(std::upper_bound(off.begin(), off.end(), k) - off.begin()) - 1;
 }
 
-std::vector<std::size_t> weighted_block_offsets(const std::vector<double>& w, int parts) {
-  if (parts < 1) throw Error("parallel: weighted_block_offsets needs at least one part");
-  const std::size_t n = w.size(), p = static_cast<std::size_t>(parts);
-  double total = 0;
-  for (double v : w) total += v;
-  if (!(total > 0)) return block_offsets(n, parts);
+namespace {
+// Block r (< p - 1) ends after the first item at which the cumulative weight reaches end[r].
+std::vector<std::size_t> offsets_at(const std::vector<double>& w, const std::vector<double>& end) {
+  const std::size_t n = w.size(), p = end.size() + 1;
   std::vector<std::size_t> off(p + 1, n);
   off[0] = 0;
   double acc = 0;
   std::size_t r = 1;
   for (std::size_t k = 0; k < n && r < p; ++k) {
     acc += w[k];
-    while (r < p && acc >= total * static_cast<double>(r) / static_cast<double>(p))
-      off[r++] = k + 1;
+    while (r < p && acc >= end[r - 1]) off[r++] = k + 1;
   }
   return off;
+}
+
+double total_weight(const std::vector<double>& w) {
+  double total = 0;
+  for (double v : w) total += v;
+  return total;
+}
+}  // namespace
+
+std::vector<std::size_t> weighted_block_offsets(const std::vector<double>& w, int parts) {
+  if (parts < 1) throw Error("parallel: weighted_block_offsets needs at least one part");
+  const std::size_t p = static_cast<std::size_t>(parts);
+  const double total = total_weight(w);
+  if (!(total > 0)) return block_offsets(w.size(), parts);
+  std::vector<double> end(p - 1);
+  for (std::size_t r = 1; r < p; ++r)
+    end[r - 1] = total * static_cast<double>(r) / static_cast<double>(p);
+  return offsets_at(w, end);
+}
+
+std::vector<std::size_t> weighted_block_offsets(const std::vector<double>& w,
+                                                std::span<const double> share) {
+  const std::size_t p = share.size();
+  if (p < 1) throw Error("parallel: weighted_block_offsets needs at least one share");
+  double sum = 0;
+  for (double v : share) {
+    if (!(v > 0) || !std::isfinite(v))
+      throw Error("parallel: weighted_block_offsets needs positive finite shares");
+    sum += v;
+  }
+  const double total = total_weight(w);
+  if (!(total > 0)) return block_offsets(w.size(), static_cast<int>(p));
+  std::vector<double> end(p - 1);
+  double upto = 0;
+  for (std::size_t r = 0; r + 1 < p; ++r) end[r] = total * ((upto += share[r]) / sum);
+  return offsets_at(w, end);
 }
 
 double block_imbalance(const std::vector<double>& w, const std::vector<std::size_t>& off) {

@@ -25,6 +25,13 @@ int block_of(const std::vector<std::size_t>& off, std::size_t k);
 /// first item whose cumulative weight reaches (r + 1) / parts of the total. Deterministic.
 std::vector<std::size_t> weighted_block_offsets(const std::vector<double>& w, int parts);
 
+/// Contiguous blocks whose weights are in the proportions share[r] (> 0): block r ends at the
+/// first item whose cumulative weight reaches (share[0] + ... + share[r]) / (sum of shares) of
+/// the total. A rank that runs `speed` times the mean time per unit of weight gets the share
+/// 1 / speed, so that every rank's time is the same. Deterministic.
+std::vector<std::size_t> weighted_block_offsets(const std::vector<double>& w,
+                                                std::span<const double> share);
+
 /// max over blocks of the block weight, divided by the mean block weight (1 = balanced).
 double block_imbalance(const std::vector<double>& w, const std::vector<std::size_t>& offsets);
 

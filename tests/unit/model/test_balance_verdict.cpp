@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "core/error.hpp"
 #include "parallel/decomposition.hpp"
 
 namespace floes {
@@ -62,6 +63,34 @@ TEST(BalanceVerdict, FourRanks) {
   const BalanceVerdict v = at({1.0, 1.0, 1.2, 1.1}, 50, 2);
   EXPECT_EQ(v.leader, 2);
   EXPECT_TRUE(v.rebalance);
+}
+
+// Blocks for ranks of measured speed (weighted_block_offsets with shares). Run 1 of the
+// traces in docs/results/mpi.md: rank 0 took 1.56 times rank 1's time per element. Shares
+// 1 / speed put ~39 % of equal elements on rank 0, where both take the same time; equal
+// shares give the equal blocks of weighted_block_offsets(w, 2).
+TEST(SpeedBlocks, ASlowerRankGetsTheShareThatEqualsTheTimes) {
+  const std::vector<double> w(1000, 1.0);
+  const double slow = 1.56;
+  const std::vector<double> share = {1.0 / slow, 1.0};
+  const std::vector<std::size_t> off = weighted_block_offsets(w, share);
+  ASSERT_EQ(off.size(), 3u);
+  EXPECT_EQ(off[0], 0u);
+  EXPECT_EQ(off[2], 1000u);
+  EXPECT_EQ(off[1], 391u);  // the first item at which 1 / 1.56 / (1 / 1.56 + 1) is reached
+  const double t0 = slow * static_cast<double>(off[1]), t1 = static_cast<double>(1000 - off[1]);
+  EXPECT_NEAR(t0 / t1, 1.0, 0.01);
+  EXPECT_EQ(weighted_block_offsets(w, std::vector<double>{2.0, 2.0}), weighted_block_offsets(w, 2));
+  // Uneven weights and three ranks: block r holds its share of the total weight.
+  std::vector<double> u(900);
+  for (std::size_t k = 0; k < u.size(); ++k) u[k] = 1.0 + static_cast<double>(k % 3);
+  const std::vector<std::size_t> o3 = weighted_block_offsets(u, std::vector<double>{1, 2, 3});
+  ASSERT_EQ(o3.size(), 4u);
+  EXPECT_EQ(o3[1], 150u);  // 1/6 of the total 1800: 50 periods of (1, 2, 3)
+  EXPECT_EQ(o3[2], 450u);  // 1/2
+  EXPECT_EQ(o3[3], 900u);
+  EXPECT_THROW(weighted_block_offsets(u, std::vector<double>{1.0, 0.0}), Error);
+  EXPECT_THROW(weighted_block_offsets(u, std::vector<double>{}), Error);
 }
 
 }  // namespace
