@@ -737,9 +737,7 @@ void Model::run_dynamics(double dt_couple) {
           half_kick(kick_kind_, ocean_, second, 0.5 * dt);
           kick_pending = false;
         }
-        rebalancing_ = true;
-        close_window();  // learns the ranks' speeds
-        rebalancing_ = false;
+        close_window(/*for_rebalance=*/true);  // learns the ranks' speeds
         rebuild_perm_.assign(n, 0);  // same order: count the owner changes of the new blocks
         std::iota(rebuild_perm_.begin(), rebuild_perm_.end(), std::size_t{0});
         open_window();
@@ -1087,7 +1085,7 @@ void Model::halo_wait(const std::vector<AlignedVector<double>*>& arrays, double*
   if (vmax) *vmax = ride ? m : comm_.max(*vmax);
 }
 
-void Model::close_window() {
+void Model::close_window(bool for_rebalance) {
   Window& w = win_;
   if (!w.open) return;
   forces_zeroed_ = false;  // the owned forces are gathered as they are
@@ -1164,14 +1162,14 @@ void Model::close_window() {
         const double bt = t[2 * r], wk = t[2 * r + 1] * rank_speed_[r];
         if (!(wk > 0) || !(bt > 0)) continue;
         const double f = std::pow(std::clamp((bt / wk) / (busy / work), 0.5, 2.0), weight);
-        if (rebalancing_) {
+        if (for_rebalance) {
           rank_speed_[r] = std::clamp(rank_speed_[r] * f, 0.125, 8.0);
           continue;
         }
         for (std::size_t k = w.offsets[r]; k < w.offsets[r + 1]; ++k)
           balance_[k] = std::clamp(balance_[k] * f, 0.125, 8.0);
       }
-      if (rebalancing_) {  // only their ratios count: kept about 1, away from the clamps
+      if (for_rebalance) {  // only their ratios count: kept about 1, away from the clamps
         double mean = 0;
         for (const double v : rank_speed_) mean += v / nr;
         for (double& v : rank_speed_) v /= mean;

@@ -177,7 +177,9 @@ class Model {
   /// per-element forcing and the local contact model, copied from the full state.
   /// (The blocks' work is the window's `work`, as open_window computed it.)
   void reopen_window(std::chrono::steady_clock::time_point t_open);
-  void close_window();
+  /// for_rebalance: the window closes for a mid-window rebalance, and what it measured is
+  /// learnt as the ranks' speeds (rank_speed_) instead of on the elements (balance_).
+  void close_window(bool for_rebalance = false);
   /// Refresh the ghost copies of the listed arrays of the window's store from their owners
   /// (collective); with vmax, also replace *vmax by its maximum over the ranks.
   void halo_max(const std::vector<AlignedVector<double>*>& arrays, double* vmax);
@@ -263,7 +265,6 @@ class Model {
   // balance_ is, the elements handed to the faster rank kept the slow rank's factor and the
   // new blocks fell short of equal times (docs/results/mpi.md, "Rebalances that land").
   std::vector<double> rank_speed_;
-  bool rebalancing_ = false;  // the window closes for a mid-window rebalance
   /// Seconds of this rank's dynamics outside halo messages and waits (forces + integrate).
   double busy_seconds() const { return times_.forces + times_.integrate - times_.halo; }
   /// In a window every kBalanceCheck sub-steps (collective): whether to close and reopen it,
