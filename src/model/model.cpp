@@ -811,13 +811,11 @@ void Model::open_window() {
     if (balance_.size() != n) balance_.assign(n, 1.0);  // elements came or went: start over
     for (std::size_t k = 0; k < n; ++k) work[k] *= balance_[k];
   }
-  // With ranks of measured speed, block r gets the share 1 / speed[r] of the work.
-  std::vector<double> share;
-  if (static_cast<int>(rank_speed_.size()) == nr &&
-      std::any_of(rank_speed_.begin(), rank_speed_.end(), [](double v) { return v != 1.0; }))
-    for (const double v : rank_speed_) share.push_back(1.0 / v);
-  const std::vector<std::size_t> off =
-      share.empty() ? weighted_block_offsets(work, nr) : weighted_block_offsets(work, share);
+  // Block r gets the share 1 / speed[r] of the work (1 for every rank until a speed is learnt).
+  std::vector<double> share(static_cast<std::size_t>(nr), 1.0);
+  if (static_cast<int>(rank_speed_.size()) == nr)
+    for (int r = 0; r < nr; ++r) share[r] = 1.0 / rank_speed_[r];
+  const std::vector<std::size_t> off = weighted_block_offsets(work, share);
   // The plan of the last window (blocks, ghosts, halo lists, local pairs and their force
   // split) still holds when no rebuild, rebalance or restart came since it was made: a window
   // that reopens at the next coupling step keeps it, unless the blocks it fixes carry more
@@ -834,7 +832,7 @@ void Model::open_window() {
     for (int r = 0; r < nr; ++r) {  // each block's time: its work at its rank's speed
       double wr = 0;
       for (std::size_t k = w.offsets[r]; k < w.offsets[r + 1]; ++k) wr += work[k];
-      if (!share.empty()) wr /= share[r];
+      wr /= share[r];
       most = std::max(most, wr);
       all += wr;
     }

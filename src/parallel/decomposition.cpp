@@ -20,42 +20,15 @@ int block_of(const std::vector<std::size_t>& off, std::size_t k) {
   return static_cast<int>(std::upper_bound(off.begin(), off.end(), k) - off.begin()) - 1;
 }
 
-namespace {
-// Block r (< p - 1) ends after the first item at which the cumulative weight reaches end[r].
-std::vector<std::size_t> offsets_at(const std::vector<double>& w, const std::vector<double>& end) {
-  const std::size_t n = w.size(), p = end.size() + 1;
-  std::vector<std::size_t> off(p + 1, n);
-  off[0] = 0;
-  double acc = 0;
-  std::size_t r = 1;
-  for (std::size_t k = 0; k < n && r < p; ++k) {
-    acc += w[k];
-    while (r < p && acc >= end[r - 1]) off[r++] = k + 1;
-  }
-  return off;
-}
-
-double total_weight(const std::vector<double>& w) {
-  double total = 0;
-  for (double v : w) total += v;
-  return total;
-}
-}  // namespace
-
 std::vector<std::size_t> weighted_block_offsets(const std::vector<double>& w, int parts) {
   if (parts < 1) throw Error("parallel: weighted_block_offsets needs at least one part");
-  const std::size_t p = static_cast<std::size_t>(parts);
-  const double total = total_weight(w);
-  if (!(total > 0)) return block_offsets(w.size(), parts);
-  std::vector<double> end(p - 1);
-  for (std::size_t r = 1; r < p; ++r)
-    end[r - 1] = total * static_cast<double>(r) / static_cast<double>(p);
-  return offsets_at(w, end);
+  // Equal shares: block r ends where total * (r + 1) / parts is reached.
+  return weighted_block_offsets(w, std::vector<double>(static_cast<std::size_t>(parts), 1.0));
 }
 
 std::vector<std::size_t> weighted_block_offsets(const std::vector<double>& w,
                                                 std::span<const double> share) {
-  const std::size_t p = share.size();
+  const std::size_t n = w.size(), p = share.size();
   if (p < 1) throw Error("parallel: weighted_block_offsets needs at least one share");
   double sum = 0;
   for (double v : share) {
@@ -63,12 +36,23 @@ std::vector<std::size_t> weighted_block_offsets(const std::vector<double>& w,
       throw Error("parallel: weighted_block_offsets needs positive finite shares");
     sum += v;
   }
-  const double total = total_weight(w);
-  if (!(total > 0)) return block_offsets(w.size(), static_cast<int>(p));
-  std::vector<double> end(p - 1);
-  double upto = 0;
-  for (std::size_t r = 0; r + 1 < p; ++r) end[r] = total * ((upto += share[r]) / sum);
-  return offsets_at(w, end);
+  double total = 0;
+  for (double v : w) total += v;
+  if (!(total > 0)) return block_offsets(n, static_cast<int>(p));
+  // Block r (< p - 1) ends after the first item at which the cumulative weight reaches
+  // total * (share[0] + ... + share[r]) / sum.
+  std::vector<std::size_t> off(p + 1, n);
+  off[0] = 0;
+  double acc = 0, upto = share[0], end = total * upto / sum;
+  std::size_t r = 1;
+  for (std::size_t k = 0; k < n && r < p; ++k) {
+    acc += w[k];
+    while (r < p && acc >= end) {
+      off[r++] = k + 1;
+      if (r < p) end = total * (upto += share[r - 1]) / sum;
+    }
+  }
+  return off;
 }
 
 double block_imbalance(const std::vector<double>& w, const std::vector<std::size_t>& off) {
