@@ -7,9 +7,13 @@
 namespace floes {
 
 namespace {
-// v[q] = v[order[q]], through `tmp` (which ends up holding v's old storage).
+// v[q] = v[order[q]], through `tmp` (which ends up holding v's old storage). tmp gets v's
+// room first: the two trade storage at every split, and the pair arrays were reserved with
+// room for a rebalance (model.cpp, open_window); a tmp sized for this split alone put the
+// smaller storage in the pair list, and the next rebalance that grew the block reallocated it.
 template <class V>
 void permute(V& v, const std::vector<std::uint32_t>& order, V& tmp) {
+  window_pack::reserve_at_least(tmp, v.capacity());
   window_pack::resize_growing(tmp, order.size());
   for (std::size_t q = 0; q < order.size(); ++q) tmp[q] = v[order[q]];
   v.swap(tmp);

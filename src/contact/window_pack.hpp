@@ -18,11 +18,23 @@ namespace floes::window_pack {
 /// opening took 0.3 s instead of 0.07 s at 1M elements on 2 ranks). With 1/16 a rebalance
 /// that moved 10-20 % of a block to the faster rank still reallocated every array of that
 /// rank's window, and the copies into fresh pages doubled what its reopening cost (P1 1M,
-/// 0.27-0.29 s against 0.18-0.19 s with 1/4; docs/results/mpi.md). The room is address
-/// space only: pages are touched as the arrays fill.
+/// 0.27-0.29 s against 0.18-0.19 s with 1/4; docs/results/mpi.md). The room is written
+/// (zeros) when it is made, so its pages are faulted in then, at the set-up's opening, and
+/// not by the rebalance that grows into it: that fault-in was still half of the growing
+/// rank's reopening (docs/results/mpi.md, "Room faulted in when it is made").
+/// reserve_at_least: room for `capacity` values, made the same way (none when v has it).
+template <class T, class A>
+void reserve_at_least(std::vector<T, A>& v, std::size_t capacity) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  if (capacity <= v.capacity()) return;
+  v.reserve(capacity);
+  const std::size_t size = v.size();
+  v.resize(v.capacity());  // value-initialised: every page of the room written once
+  v.resize(size);
+}
 template <class T, class A>
 void reserve_growing(std::vector<T, A>& v, std::size_t n) {
-  if (n > v.capacity()) v.reserve(n + n / 4);
+  if (n > v.capacity()) reserve_at_least(v, n + n / 4);
 }
 /// v.resize(n) through reserve_growing.
 template <class T, class A>

@@ -993,6 +993,9 @@ void Model::reopen_window(StageClock::time_point t_open) {
   w.busy_open = busy_seconds();
   w.substeps = 0;
   w.slowest_last = -1;
+  w.check_busy.assign(1, std::vector<double>(static_cast<std::size_t>(nr), 0.0));
+  w.check_substeps.assign(1, 0);
+  w.span_busy.clear();
   w.open_seconds = std::chrono::duration<double>(StageClock::now() - t_open).count();
   w.open = true;
   ++stats_.window_opens;
@@ -1023,9 +1026,16 @@ bool Model::rebalance_pays(int substeps_left) {
     close = std::min(close, t[r + 2]);
   }
   // The rule (parallel/decomposition.hpp) against closing and reopening the window, as
-  // measured last time.
-  const BalanceVerdict v =
-      balance_verdict(busy_all, open + close, w.substeps, substeps_left, w.slowest_last);
+  // measured last time, on the busy seconds of the recent span.
+  w.check_busy.push_back(busy_all);
+  w.check_substeps.push_back(w.substeps);
+  const std::size_t c = balance_span_start(w.check_busy);
+  const std::vector<double>& base = w.check_busy[c];
+  w.span_busy.resize(busy_all.size());
+  for (std::size_t r = 0; r < busy_all.size(); ++r)
+    w.span_busy[r] = busy_all[r] - (r < base.size() ? base[r] : 0.0);
+  const BalanceVerdict v = balance_verdict(
+      w.span_busy, open + close, w.substeps - w.check_substeps[c], substeps_left, w.slowest_last);
   w.slowest_last = v.leader;
   return rebalance_always_ || v.rebalance;
 }
@@ -1136,8 +1146,12 @@ void Model::close_window(bool for_rebalance) {
   // corrects the work of the elements it owned, for the next blocks. The decision uses the
   // gathered values, so every rank takes the same one.
   if (measured_balance_ && balance_.size() == elements_.size()) {
-    const std::vector<double> t =
+    std::vector<double> t =
         comm_.allgatherv(std::vector<double>{busy_seconds() - w.busy_open, w.work_owned});
+    // A rebalance learns the speeds of the span its check measured (the same values on
+    // every rank): a rank that slowed down within the window gets its present speed.
+    if (for_rebalance && 2 * w.span_busy.size() == t.size())
+      for (std::size_t r = 0; r < w.span_busy.size(); ++r) t[2 * r] = w.span_busy[r];
     // The time each rank was expected to take is its work at its speed (rank_speed_).
     const int nr = comm_.size();
     if (static_cast<int>(rank_speed_.size()) != nr) rank_speed_.assign(nr, 1.0);

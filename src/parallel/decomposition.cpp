@@ -67,6 +67,20 @@ double block_imbalance(const std::vector<double>& w, const std::vector<std::size
   return total > 0 ? worst / (total / static_cast<double>(p)) : 1.0;
 }
 
+std::size_t balance_span_start(std::span<const std::vector<double>> history) {
+  if (history.size() <= static_cast<std::size_t>(kSpanChecks)) return 0;
+  const std::vector<double>& now = history.back();
+  for (std::size_t c = history.size() - 1 - kSpanChecks; c > 0; --c) {
+    const std::vector<double>& then = history[c];
+    if (then.size() != now.size()) return 0;
+    bool long_enough = true;
+    for (std::size_t r = 0; r < now.size(); ++r)
+      long_enough = long_enough && now[r] - then[r] >= kMinBusySeconds;
+    if (long_enough) return c;
+  }
+  return 0;
+}
+
 BalanceVerdict balance_verdict(std::span<const double> busy, double reopen, std::int64_t substeps,
                                int substeps_left, int leader_last) {
   BalanceVerdict v;

@@ -36,7 +36,8 @@ std::vector<std::size_t> weighted_block_offsets(const std::vector<double>& w,
 double block_imbalance(const std::vector<double>& w, const std::vector<std::size_t>& offsets);
 
 /// The mid-window balance rule, checked every kBalanceCheck sub-steps of a window. A rank
-/// "leads" when its busy time since the window opened exceeds the ranks' mean by more than
+/// "leads" when its busy time over the span measured (balance_span_start) exceeds the ranks'
+/// mean by more than
 /// kLeadFraction; its lead, kept for the rest of the coupling step, is the loss. A rebalance
 /// (closing and reopening the window with corrected blocks) pays when the loss exceeds
 /// kRebalanceGain times the cost of a reopening and the same rank also led at the check
@@ -56,9 +57,19 @@ struct BalanceVerdict {
   int leader = -1;  // the rank that led at this check, -1: none (the next check's leader_last)
 };
 
-/// The rule above from every rank's busy seconds since the window opened (busy[r]), the
-/// cost of a reopening (seconds), the sub-steps run in the window and left in the coupling
-/// step, and the rank that led at the last check (-1: none).
+/// The span a balance check measures: the busy seconds of the last kSpanChecks check
+/// intervals, or since the opening when the window is younger or some rank was busy under
+/// kMinBusySeconds in them. `history[c]` holds every rank's busy seconds since the opening at
+/// check c, history[0] the opening (zeros) and history.back() the check being made. Returns
+/// the c the span starts at. A lead that came within the window then counts at its size, not
+/// diluted by the balanced sub-steps before it, and the speeds a rebalance learns from the
+/// span are the ranks' present ones (docs/results/mpi.md, "Balance on the recent span").
+inline constexpr int kSpanChecks = 2;
+std::size_t balance_span_start(std::span<const std::vector<double>> history);
+
+/// The rule above from every rank's busy seconds over the span (busy[r]), the cost of a
+/// reopening (seconds), the sub-steps in the span and left in the coupling step, and the rank
+/// that led at the last check (-1: none).
 BalanceVerdict balance_verdict(std::span<const double> busy, double reopen, std::int64_t substeps,
                                int substeps_left, int leader_last);
 

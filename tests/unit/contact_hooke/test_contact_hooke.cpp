@@ -8,6 +8,12 @@
 #include <cstring>
 #include <numeric>
 #include <random>
+#include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
 
 #include "contact/force_split.hpp"
 #include "contact/hooke.hpp"
@@ -519,6 +525,33 @@ TEST(WindowPack, GrowingLeavesRoomForARebalance) {
   EXPECT_TRUE(u.empty());
   EXPECT_GE(u.capacity(), 500u);
 }
+
+#if defined(__linux__)
+// The room is resident as soon as it is made (mincore over its whole pages): a rebalance that
+// grows a window's block into it faults in no page. 8 MB of a std::vector (its own mapping)
+// and 16 MB of an AlignedVector (huge pages), neither filled.
+TEST(WindowPack, TheRoomIsFaultedInWhenItIsMade) {
+  const auto resident_fraction = [](const void* p, std::size_t bytes) {
+    const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+    const auto a = reinterpret_cast<std::uintptr_t>(p);
+    const std::uintptr_t lo = (a + page - 1) / page * page, hi = (a + bytes) / page * page;
+    std::vector<unsigned char> in((hi - lo) / page);
+    if (in.empty() || mincore(reinterpret_cast<void*>(lo), hi - lo, in.data()) != 0) return -1.0;
+    std::size_t n = 0;
+    for (const unsigned char c : in) n += c & 1u;
+    return static_cast<double>(n) / static_cast<double>(in.size());
+  };
+  std::vector<std::uint32_t> u;
+  window_pack::reserve_growing(u, std::size_t{2} << 20);
+  EXPECT_TRUE(u.empty());
+  EXPECT_EQ(resident_fraction(u.data(), u.capacity() * sizeof(std::uint32_t)), 1.0);
+  AlignedVector<double> v;
+  window_pack::resize_growing(v, 100);
+  window_pack::reserve_growing(v, std::size_t{2} << 20);
+  EXPECT_EQ(v.size(), 100u);
+  EXPECT_EQ(resident_fraction(v.data(), v.capacity() * sizeof(double)), 1.0);
+}
+#endif
 
 // Unpacking reads the arrays in place: the same bits as get_vector, also where an array
 // starts at an odd byte offset (here 1 + 8 + 4 * 668 bytes in); a short buffer throws.

@@ -1,5 +1,6 @@
 // The mid-window balance rule (parallel/decomposition.hpp, balance_verdict): who leads, and
-// when a lead pays for closing and reopening the window. Reopening costs 0.1 s throughout;
+// when a lead pays for closing and reopening the window; the span it measures
+// (balance_span_start). Reopening costs 0.1 s throughout;
 // the checks are those of a 300-sub-step coupling step (kBalanceCheck = 25).
 #include <gtest/gtest.h>
 
@@ -63,6 +64,56 @@ TEST(BalanceVerdict, FourRanks) {
   const BalanceVerdict v = at({1.0, 1.0, 1.2, 1.1}, 50, 2);
   EXPECT_EQ(v.leader, 2);
   EXPECT_TRUE(v.rebalance);
+}
+
+// The span of a check: the last two check intervals once the window has had three, unless a
+// rank was busy under kMinBusySeconds in them; since the opening otherwise.
+TEST(BalanceSpan, TheLastTwoIntervalsOnceEveryRankWasBusyLongEnough) {
+  std::vector<std::vector<double>> h = {{0, 0}, {0.6, 0.6}};
+  EXPECT_EQ(balance_span_start(h), 0u);  // the first check: since the opening
+  h.push_back({1.2, 1.2});
+  EXPECT_EQ(balance_span_start(h), 0u);  // two intervals: still since the opening
+  h.push_back({1.8, 1.8});
+  EXPECT_EQ(balance_span_start(h), 1u);  // checks 1 to 3
+  h.push_back({2.4, 2.4});
+  EXPECT_EQ(balance_span_start(h), 2u);
+  // Short intervals (100k elements: ~0.04 s a rank per 25 sub-steps): the span reaches back
+  // until every rank has been busy 0.5 s, here to check 1 (1.05 - 0.04 = 1.01 on rank 0,
+  // 0.51 on rank 1), and to the opening when no earlier check gives that.
+  std::vector<std::vector<double>> s = {
+      {0, 0}, {0.04, 0.04}, {0.45, 0.3}, {0.9, 0.4}, {1.05, 0.55}};
+  EXPECT_EQ(balance_span_start(s), 1u);
+  s.back() = {1.05, 0.52};
+  EXPECT_EQ(balance_span_start(s), 0u);
+}
+
+// Trace 1 of docs/results/mpi.md, "Balance on the recent span" (P1 1M, 2 ranks, reopening
+// 0.152 s): the ranks within 7 % until sub-step 100, then rank 1 40 % faster. Since the
+// opening the lead paid only at sub-step 150 and the blocks learnt a 16 % lead; over the span
+// it shows at 125 (one check: 0.59 s of loss, under eight reopenings) and pays at 150 on the
+// present 41 % difference.
+TEST(BalanceSpan, ALeadThatCameWithinTheWindowCountsAtItsSize) {
+  const std::vector<std::vector<double>> h = {{0, 0},         {0.794, 0.744}, {1.623, 1.510},
+                                              {2.379, 2.300}, {3.135, 2.945}, {3.914, 3.498},
+                                              {4.704, 4.060}};
+  const double reopen = 0.152;
+  int leader = -1;
+  std::vector<bool> paid;
+  std::vector<double> last;
+  for (std::size_t k = 1; k < h.size(); ++k) {
+    const std::vector<std::vector<double>> upto(h.begin(), h.begin() + k + 1);
+    const std::size_t c = balance_span_start(upto);
+    std::vector<double> span = {h[k][0] - h[c][0], h[k][1] - h[c][1]};
+    const int sub = static_cast<int>(25 * (k - c));
+    const BalanceVerdict v =
+        balance_verdict(span, reopen, sub, 300 - 25 * static_cast<int>(k), leader);
+    leader = v.leader;
+    paid.push_back(v.rebalance);
+    last = span;
+  }
+  EXPECT_EQ(paid, (std::vector<bool>{false, false, false, false, false, true}));
+  EXPECT_EQ(leader, 0);
+  EXPECT_NEAR(last[0] / last[1], 1.407, 0.001);  // the speeds learnt: 1.569 / 1.115 s
 }
 
 // Blocks for ranks of measured speed (weighted_block_offsets with shares). Run 1 of the
