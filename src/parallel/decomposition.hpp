@@ -63,7 +63,8 @@ struct BalanceVerdict {
 /// check c, history[0] the opening (zeros) and history.back() the check being made. Returns
 /// the c the span starts at. A lead that came within the window then counts at its size, not
 /// diluted by the balanced sub-steps before it, and the speeds a rebalance learns from the
-/// span are the ranks' present ones (docs/results/mpi.md, "Balance on the recent span").
+/// span are the ranks' present ones (docs/results/mpi.md, "Room faulted in when it is made,
+/// and balance on the recent span").
 inline constexpr int kSpanChecks = 2;
 std::size_t balance_span_start(std::span<const std::vector<double>> history);
 

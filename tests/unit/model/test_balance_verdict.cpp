@@ -87,11 +87,11 @@ TEST(BalanceSpan, TheLastTwoIntervalsOnceEveryRankWasBusyLongEnough) {
   EXPECT_EQ(balance_span_start(s), 0u);
 }
 
-// Trace 1 of docs/results/mpi.md, "Balance on the recent span" (P1 1M, 2 ranks, reopening
-// 0.152 s): the ranks within 7 % until sub-step 100, then rank 1 40 % faster. Since the
-// opening the lead paid only at sub-step 150 and the blocks learnt a 16 % lead; over the span
-// it shows at 125 (one check: 0.59 s of loss, under eight reopenings) and pays at 150 on the
-// present 41 % difference.
+// The traced run of docs/results/mpi.md, "Room faulted in when it is made, and balance on
+// the recent span" (P1 1M, 2 ranks, reopening 0.152 s): the ranks within 7 % until sub-step 100,
+// then rank 1 40 % faster. Since the opening the lead paid only at sub-step 150 and the blocks
+// learnt a 16 % lead; over the span it shows at 125 (one check: 0.59 s of loss, under eight
+// reopenings) and pays at 150 on the present 41 % difference.
 TEST(BalanceSpan, ALeadThatCameWithinTheWindowCountsAtItsSize) {
   const std::vector<std::vector<double>> h = {{0, 0},         {0.794, 0.744}, {1.623, 1.510},
                                               {2.379, 2.300}, {3.135, 2.945}, {3.914, 3.498},
