@@ -91,6 +91,10 @@ int run_scene(const Config& cfg, const RunOptions& opt) {
   // The ranks finish their set-up at different times: start the clock when all have, so the
   // wall time is the run's (the set-up time printed is rank 0's).
   model.comm().barrier();
+  // The stage times and the ranks' spread printed at the end describe the run, as the wall
+  // time does: the set-up's remap (0.2-0.4 s at P1 1M) no longer counts in them. (No window
+  // is open between coupling steps, so the decomposition's busy times start afresh too.)
+  model.reset_stage_times();
   const auto t0 = Clock::now();
   auto last_print = t0;
   for (long step = first_step; step < nsteps; ++step) {
