@@ -37,9 +37,8 @@ double block_imbalance(const std::vector<double>& w, const std::vector<std::size
 
 /// The mid-window balance rule, checked every kBalanceCheck sub-steps of a window. A rank
 /// "leads" when its busy time over the span measured (balance_span_start) exceeds the ranks'
-/// mean by more than
-/// kLeadFraction; its lead, kept for the rest of the coupling step, is the loss. A rebalance
-/// (closing and reopening the window with corrected blocks) pays when the loss exceeds
+/// mean by more than kLeadFraction; its lead, kept for the rest of the coupling step, is the loss.
+/// A rebalance (closing and reopening the window with corrected blocks) pays when the loss exceeds
 /// kRebalanceGain times the cost of a reopening and the same rank also led at the check
 /// before, or kRebalanceAtOnce times that cost at one check; not before every rank has been
 /// busy kMinBusySeconds (over shorter spans the host's jitter drowns a 3 % imbalance). A
@@ -58,13 +57,13 @@ struct BalanceVerdict {
 };
 
 /// The span a balance check measures: the busy seconds of the last kSpanChecks check
-/// intervals, or since the opening when the window is younger or some rank was busy under
-/// kMinBusySeconds in them. `history[c]` holds every rank's busy seconds since the opening at
-/// check c, history[0] the opening (zeros) and history.back() the check being made. Returns
-/// the c the span starts at. A lead that came within the window then counts at its size, not
-/// diluted by the balanced sub-steps before it, and the speeds a rebalance learns from the
-/// span are the ranks' present ones (docs/results/mpi.md, "Room faulted in when it is made,
-/// and balance on the recent span").
+/// intervals, reaching back one check at a time until every rank was busy kMinBusySeconds in
+/// it, and since the opening when no later check gives that (or the window is younger).
+/// `history[c]` holds every rank's busy seconds since the opening at check c, history[0] the
+/// opening (zeros) and history.back() the check being made. Returns the c the span starts at. A
+/// lead that came within the window then counts at its size, not diluted by the balanced sub-steps
+/// before it, and the speeds a rebalance learns from the span are the ranks' present ones
+/// (docs/results/mpi.md, "Room faulted in when it is made, and balance on the recent span").
 inline constexpr int kSpanChecks = 2;
 std::size_t balance_span_start(std::span<const std::vector<double>> history);
 
