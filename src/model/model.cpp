@@ -994,7 +994,6 @@ void Model::reopen_window(StageClock::time_point t_open) {
   w.substeps = 0;
   w.slowest_last = -1;
   w.check_busy.assign(1, std::vector<double>(static_cast<std::size_t>(nr), 0.0));
-  w.check_substeps.assign(1, 0);
   w.span_busy.clear();
   w.open_seconds = std::chrono::duration<double>(StageClock::now() - t_open).count();
   w.open = true;
@@ -1027,15 +1026,14 @@ bool Model::rebalance_pays(int substeps_left) {
   }
   // The rule (parallel/decomposition.hpp) against closing and reopening the window, as
   // measured last time, on the busy seconds of the recent span.
+  // (Checks come every kBalanceCheck sub-steps of the window: check c was at c times that.)
   w.check_busy.push_back(busy_all);
-  w.check_substeps.push_back(w.substeps);
   const std::size_t c = balance_span_start(w.check_busy);
-  const std::vector<double>& base = w.check_busy[c];
-  w.span_busy.resize(busy_all.size());
-  for (std::size_t r = 0; r < busy_all.size(); ++r)
-    w.span_busy[r] = busy_all[r] - (r < base.size() ? base[r] : 0.0);
-  const BalanceVerdict v = balance_verdict(
-      w.span_busy, open + close, w.substeps - w.check_substeps[c], substeps_left, w.slowest_last);
+  w.span_busy = busy_all;
+  for (std::size_t r = 0; r < busy_all.size(); ++r) w.span_busy[r] -= w.check_busy[c][r];
+  const std::int64_t span_substeps = w.substeps - static_cast<std::int64_t>(c) * kBalanceCheck;
+  const BalanceVerdict v =
+      balance_verdict(w.span_busy, open + close, span_substeps, substeps_left, w.slowest_last);
   w.slowest_last = v.leader;
   return rebalance_always_ || v.rebalance;
 }

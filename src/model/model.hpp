@@ -248,10 +248,9 @@ class Model {
     std::int64_t substeps = 0;  // sub-steps run in this window
     int slowest_last = -1;      // the rank that led at the last balance check, -1: none
     // Every rank's busy seconds since the opening at each balance check (the opening's zeros
-    // first) and the sub-steps run by then; the span of the last check (balance_span_start),
-    // from which a rebalance learns the ranks' speeds.
+    // first), and over the span of the last check (balance_span_start), from which a
+    // rebalance learns the ranks' speeds.
     std::vector<std::vector<double>> check_busy;
-    std::vector<std::int64_t> check_substeps;
     std::vector<double> span_busy;
     LocalView view() const { return {&element_full, &pair_full, &owned, &local_of}; }
   };

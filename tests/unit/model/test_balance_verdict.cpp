@@ -1,7 +1,7 @@
 // The mid-window balance rule (parallel/decomposition.hpp, balance_verdict): who leads, and
 // when a lead pays for closing and reopening the window; the span it measures
-// (balance_span_start). Reopening costs 0.1 s throughout;
-// the checks are those of a 300-sub-step coupling step (kBalanceCheck = 25).
+// (balance_span_start). Reopening costs 0.1 s throughout; the checks are those of a
+// 300-sub-step coupling step (kBalanceCheck = 25).
 #include <gtest/gtest.h>
 
 #include <vector>
