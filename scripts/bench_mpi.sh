@@ -82,6 +82,8 @@ for rep in $(seq 1 "$reps"); do
       # the stages per rank (which rank waited for which), as a comment line
       if [ "$np" != 1 ]; then
         { grep 'per rank' <<< "$out" || true; } | sed 's/^/#   /' | tee -a "$results"
+        # and how often the measured balance closed and reopened the window mid-step
+        { sed -n 's/.* \([0-9]*\) rebalances; \([0-9]*\) windows opened.*/#   rebalances \1, windows opened \2/p' <<< "$out" || true; } | tee -a "$results"
       fi
     done
   done
