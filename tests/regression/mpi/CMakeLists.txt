@@ -21,7 +21,9 @@ if(FLOES_WITH_MPI AND TARGET MPI::MPI_CXX AND MPIEXEC_EXECUTABLE)
     add_test(NAME state_mpi_np${np}
              COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root -np ${np}
                      $<TARGET_FILE:test_state_mpi>)
-    set_tests_properties(state_mpi_np${np} PROPERTIES LABELS "regression;mpi" TIMEOUT 90)
+    # (~20 s on 4 ranks on 2 idle cores; 136 s with two busy loops beside it: the timeout is
+    # a guard against a hang, with room for a loaded machine)
+    set_tests_properties(state_mpi_np${np} PROPERTIES LABELS "regression;mpi" TIMEOUT 300)
   endforeach()
 
   # (a) Bonded hopkins sheet with bonds breaking and ridging: the default scene with 20 km
@@ -50,7 +52,7 @@ if(FLOES_WITH_MPI AND TARGET MPI::MPI_CXX AND MPIEXEC_EXECUTABLE)
             300 0 0 100 "12 hour"
             --set "run.start=2000-01-01" --set "run.duration=1 day"
             --set "io.history.interval=6 hour" --set restart.at_end=true
-    LABELS regression mpi TIMEOUT 180)
+    LABELS regression mpi TIMEOUT 360)
   # The command line under mpirun: errors stop every rank (exit 2, one message), one summary.
   add_floes_script_test(mpi_cli
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_cli.sh" "$<TARGET_FILE:floes>"
