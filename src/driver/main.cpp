@@ -69,6 +69,10 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "override a key: --set run.duration='2 day'")->take_all();
   run->add_option("--out", out_dir, "output directory (default: output.dir of the scene)");
   run->add_flag("--quiet,-q", quiet, "no progress line and no summary");
+  bool trace_balance = false;
+  run->add_flag("--trace-balance", trace_balance,
+                "on several MPI ranks: one line per balance check of the decomposed dynamics "
+                "(every rank's busy time, the lead, the verdict)");
   std::string restart_file;
   run->add_option("--restart", restart_file, "start from a restart file (sets restart.file)");
 
@@ -109,6 +113,7 @@ int main(int argc, char** argv) {
     opt.out_dir = out_dir;
     opt.quiet = quiet;
     opt.progress = !quiet;
+    opt.trace_balance = trace_balance;
     return run_scene(cfg, opt);
   } catch (const Error& e) {
     // Every rank holds the same state, so an input error is thrown on every rank: rank 0

@@ -47,6 +47,28 @@ std::string format_duration(double seconds) {
   return buf;
 }
 
+// --trace-balance: one line per balance check of the coupling step just run.
+void print_balance_checks(const std::vector<BalanceCheck>& checks, long step) {
+  for (const BalanceCheck& c : checks) {
+    std::string busy;
+    for (const double b : c.busy) {
+      char v[32];
+      std::snprintf(v, sizeof v, "%s%.3g", busy.empty() ? "" : " ", b);
+      busy += v;
+    }
+    const BalanceVerdict& v = c.verdict;
+    const char* what = c.rebalanced    ? "rebalance"
+                       : v.leader < 0  ? "balanced (lead under 3 %)"
+                       : !(v.loss > 0) ? "kept (a rank was busy under 0.5 s in the span)"
+                                       : "kept (the loss does not pay for a reopening)";
+    std::printf(
+        "floes: balance check, step %ld, sub-step %lld of the window (%d left): busy %s s over "
+        "%lld sub-steps; rank %d %+.1f %%, loss %.3g s against a reopening of %.3g s: %s\n",
+        step, static_cast<long long>(c.substep), c.substeps_left, busy.c_str(),
+        static_cast<long long>(c.span), v.slowest, 100.0 * v.lead, v.loss, c.reopen, what);
+  }
+}
+
 }  // namespace
 
 int run_scene(const Config& cfg, const RunOptions& opt) {
@@ -95,11 +117,22 @@ int run_scene(const Config& cfg, const RunOptions& opt) {
   // time does: the set-up's remap (0.2-0.4 s at P1 1M) no longer counts in them. (No window
   // is open between coupling steps, so the decomposition's busy times start afresh too.)
   model.reset_stage_times();
+  if (opt.trace_balance) {
+    if (model.decomposed())
+      model.set_record_balance_checks(true);
+    else if (root)
+      std::fprintf(stderr,
+                   "floes: --trace-balance: this run has no balance checks (the dynamics is "
+                   "decomposed only on several MPI ranks, with parallel.dynamics = decomposed, "
+                   "a hooke or hopkins contact model and no walls)\n");
+  }
   const auto t0 = Clock::now();
   auto last_print = t0;
   for (long step = first_step; step < nsteps; ++step) {
     if (data.active()) data.set_imports(model, model.time() + 0.5 * dt);  // mid-step values
     model.advance(dt);
+    if (root) print_balance_checks(model.balance_checks(), step + 1);
+    model.clear_balance_checks();
     output.after_step(model, dt);
     restart.after_step(model, model.time());
     const auto now = Clock::now();

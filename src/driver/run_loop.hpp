@@ -17,6 +17,8 @@ struct RunOptions {
   std::string out_dir;      // --out; empty: output.dir from the config
   bool progress = true;     // a progress line on a terminal
   bool quiet = false;
+  // --trace-balance: one line per balance check of the decomposed dynamics (rank 0)
+  bool trace_balance = false;
 };
 
 /// Run a validated config to its end; returns the process exit code.

@@ -1035,7 +1035,11 @@ bool Model::rebalance_pays(int substeps_left) {
   const BalanceVerdict v =
       balance_verdict(w.span_busy, open + close, span_substeps, substeps_left, w.slowest_last);
   w.slowest_last = v.leader;
-  return rebalance_always_ || v.rebalance;
+  const bool rebalance = rebalance_always_ || v.rebalance;
+  if (record_checks_)
+    checks_.push_back(
+        {time_, w.substeps, span_substeps, substeps_left, w.span_busy, open + close, v, rebalance});
+  return rebalance;
 }
 
 void Model::halo_max(const std::vector<AlignedVector<double>*>& arrays, double* vmax) {

@@ -23,6 +23,7 @@
 #include "model/thermo_stage.hpp"
 #include "neighbors/neighbor_list.hpp"
 #include "parallel/comm.hpp"
+#include "parallel/decomposition.hpp"
 #include "remap/remap.hpp"
 
 namespace floes {
@@ -63,6 +64,20 @@ struct StageTimes {
   double total() const {
     return import + forcing + thermo + neighbors + forces + integrate + remap + export_;
   }
+};
+
+/// One balance check of the decomposed dynamics (parallel/decomposition.hpp), as recorded
+/// when Model::set_record_balance_checks is on: what every rank measured and what the rule
+/// made of it. The same values on every rank.
+struct BalanceCheck {
+  double time = 0;           // s: model time at the start of the coupling step
+  std::int64_t substep = 0;  // sub-steps of the window run at the check
+  std::int64_t span = 0;     // sub-steps the span measured covers
+  int substeps_left = 0;     // sub-steps left in the coupling step
+  std::vector<double> busy;  // s: each rank's busy seconds over the span
+  double reopen = 0;         // s: the price of a close and a reopening the rule used
+  BalanceVerdict verdict;
+  bool rebalanced = false;  // the window closed and reopened here
 };
 
 /// The steps of Model::advance, in order; recorded so a test can hold the documented order
@@ -118,6 +133,11 @@ class Model {
   /// (every 50 sub-steps), whether or not it pays, and learn from every window's times however
   /// short (so blocks move mid-step).
   void set_rebalance_at_every_check(bool on) { rebalance_always_ = on; }
+  /// Decomposed dynamics: keep a record of every balance check (for `floes run
+  /// --trace-balance` and tests); the records pile up until clear_balance_checks().
+  void set_record_balance_checks(bool on) { record_checks_ = on; }
+  const std::vector<BalanceCheck>& balance_checks() const { return checks_; }
+  void clear_balance_checks() { checks_.clear(); }
   /// Wall-clock time per stage since construction (or the last reset_stage_times()).
   const StageTimes& stage_times() const { return times_; }
   void reset_stage_times() { times_ = {}; }
@@ -260,6 +280,8 @@ class Model {
   std::uint64_t plan_epoch_ = 1;
   bool measured_balance_ = true;  // parallel.balance
   bool rebalance_always_ = false;
+  bool record_checks_ = false;
+  std::vector<BalanceCheck> checks_;
   double last_close_seconds_ = 0;  // what closing the last window took (this rank)
   // Per element (aligned with elements_): the correction of its modelled work learnt from the
   // ranks' measured busy time per unit of work (1 = the cost model as it stands).

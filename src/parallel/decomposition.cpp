@@ -94,11 +94,13 @@ BalanceVerdict balance_verdict(std::span<const double> busy, double reopen, std:
   }
   const double mean = sum / static_cast<double>(busy.size());
   const bool lead = mx > (1.0 + kLeadFraction) * mean;
+  v.slowest = slowest;
+  v.lead = mean > 0 ? mx / mean - 1.0 : 0.0;
   v.leader = lead ? slowest : -1;
   if (!lead || mn < kMinBusySeconds) return v;
-  const double loss = (mx - mean) / static_cast<double>(substeps) * substeps_left;
-  v.rebalance = (leader_last == slowest && loss > kRebalanceGain * reopen) ||
-                loss > kRebalanceAtOnce * reopen;
+  v.loss = (mx - mean) / static_cast<double>(substeps) * substeps_left;
+  v.rebalance = (leader_last == slowest && v.loss > kRebalanceGain * reopen) ||
+                v.loss > kRebalanceAtOnce * reopen;
   return v;
 }
 

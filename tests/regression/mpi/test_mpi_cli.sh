@@ -21,4 +21,14 @@ check one_summary "[ \$(grep -c 'coupling steps' <<< \"\$out\") -eq 1 ]"
 check names_ranks "grep -q '2 MPI ranks' <<< \"\$out\""
 check history_written "[ -s '$work/good/floes_history.nc' ]"
 check no_temporary_files "[ -z \"\$(ls '$work/good' | grep -e '\.tmp$')\" ]"
+# --trace-balance: a line per balance check, as many marked "rebalance" as the summary
+# counts; on one rank a note that there are none, and the run goes on.
+out=$(run2 "$floes" run "$scene" --set run.duration='12 hour' --out "$work/trace" --trace-balance 2>&1); rc=$?
+check trace_exit_0 "[ $rc -eq 0 ]"
+check trace_lines "[ \$(grep -c '^floes: balance check, step ' <<< \"\$out\") -gt 0 ]"
+n_reb=$(sed -n 's/.* \([0-9]*\) rebalances;.*/\1/p' <<< "$out")
+check trace_rebalances_counted "[ \$(grep -c ': rebalance$' <<< \"\$out\") -eq '${n_reb:-x}' ]"
+out=$("$floes" run "$scene" --set run.duration='12 hour' --out "$work/trace1" --trace-balance 2>&1); rc=$?
+check trace_serial_exit_0 "[ $rc -eq 0 ]"
+check trace_serial_note "grep -q 'has no balance checks' <<< \"\$out\""
 exit $fail

@@ -97,6 +97,38 @@ std::map<std::int64_t, int> intact_bonds_by_id(const Model& m) {
   return count;
 }
 
+// The balance checks recorded (Model::set_record_balance_checks, `floes run
+// --trace-balance`): one every kBalanceCheck sub-steps of a window, a rebalance wherever the
+// window closed and reopened, the lead as the rule defines it from the busy times, and the
+// same record on every rank (the decision is collective).
+void check_balance_records(const Model& par, bool always) {
+  const std::vector<BalanceCheck>& checks = par.balance_checks();
+  std::int64_t rebalanced = 0;
+  std::vector<double> flat;
+  for (const BalanceCheck& c : checks) {
+    EXPECT_EQ(c.substep % kBalanceCheck, 0);
+    EXPECT_GT(c.span, 0);
+    EXPECT_LE(c.span, c.substep);
+    EXPECT_EQ(c.span % kBalanceCheck, 0);
+    ASSERT_EQ(c.busy.size(), static_cast<std::size_t>(par.comm().size()));
+    double mx = c.busy[0], sum = 0;
+    for (const double b : c.busy) mx = std::max(mx, b), sum += b;
+    const double mean = sum / static_cast<double>(c.busy.size());
+    EXPECT_EQ(c.verdict.lead, mx / mean - 1.0);
+    EXPECT_EQ(c.busy[c.verdict.slowest], mx);
+    EXPECT_EQ(c.rebalanced, always || c.verdict.rebalance);
+    rebalanced += c.rebalanced;
+    flat.insert(flat.end(), c.busy.begin(), c.busy.end());
+    flat.insert(flat.end(), {static_cast<double>(c.substep), c.reopen, c.verdict.loss,
+                             static_cast<double>(c.rebalanced)});
+  }
+  EXPECT_EQ(rebalanced, par.stats().rebalances);
+  const std::vector<double> all = par.comm().allgatherv(flat);
+  ASSERT_EQ(all.size(), flat.size() * static_cast<std::size_t>(par.comm().size()));
+  for (std::size_t k = 0; k < all.size(); ++k)
+    ASSERT_EQ(std::memcmp(&all[k], &flat[k % flat.size()], sizeof(double)), 0) << "entry " << k;
+}
+
 void side_by_side(const std::string& scene, const std::vector<std::string>& sets, int steps,
                   std::int64_t min_owner_changes, std::int64_t min_rebalances = 0,
                   std::int64_t min_plans_kept = 0) {
@@ -106,6 +138,7 @@ void side_by_side(const std::string& scene, const std::vector<std::string>& sets
   const Comm world = Comm::world();
   Model par(cfg, world), ser(cfg, Comm());
   par.set_rebalance_at_every_check(min_rebalances > 0);
+  par.set_record_balance_checks(true);  // a record only: the state must not change by it
   const double dt = cfg.get_double("run.coupling_interval");
   std::size_t bonds_checked = 0;
   for (int step = 0; step < steps; ++step) {
@@ -134,6 +167,7 @@ void side_by_side(const std::string& scene, const std::vector<std::string>& sets
     EXPECT_GE(par.stats().owner_changes, min_owner_changes);
     EXPECT_GE(par.stats().rebalances, min_rebalances);
     EXPECT_GE(par.stats().window_opens - par.stats().window_plans, min_plans_kept);
+    check_balance_records(par, min_rebalances > 0);
   }
 }
 

@@ -22,6 +22,9 @@ TEST(BalanceVerdict, ALeadUnderThreePerCentIsNone) {
   const BalanceVerdict v = at({1.00, 1.02}, 50, 1);  // 1 % over the mean
   EXPECT_EQ(v.leader, -1);
   EXPECT_FALSE(v.rebalance);
+  EXPECT_EQ(v.slowest, 1);  // still named, with its lead, for the trace
+  EXPECT_NEAR(v.lead, 0.01 / 1.01, 1e-15);
+  EXPECT_EQ(v.loss, 0.0);
 }
 
 TEST(BalanceVerdict, ATenPerCentLeadPaysAtTheSecondCheckItShowsAt) {
@@ -34,6 +37,11 @@ TEST(BalanceVerdict, ATenPerCentLeadPaysAtTheSecondCheckItShowsAt) {
   v = at({1.10, 1.20}, 50, v.leader);
   EXPECT_EQ(v.leader, 1);
   EXPECT_TRUE(v.rebalance);
+  // What the verdict reports (floes run --trace-balance): the busiest rank, its lead over
+  // the mean (1.20 / 1.15 - 1) and the loss.
+  EXPECT_EQ(v.slowest, 1);
+  EXPECT_NEAR(v.lead, 0.05 / 1.15, 1e-15);
+  EXPECT_NEAR(v.loss, 0.25, 1e-14);
   // The other rank led before: not the same lead.
   EXPECT_FALSE(at({1.10, 1.20}, 50, 0).rebalance);
 }
@@ -50,6 +58,8 @@ TEST(BalanceVerdict, AShortWindowRecordsTheLeaderButWaits) {
   const BalanceVerdict v = at({0.30, 0.45}, 25, 1);
   EXPECT_EQ(v.leader, 1);
   EXPECT_FALSE(v.rebalance);
+  EXPECT_NEAR(v.lead, 0.2, 1e-15);  // 0.45 / 0.375 - 1
+  EXPECT_EQ(v.loss, 0.0);           // not priced: too short to act on
 }
 
 TEST(BalanceVerdict, ALeadNearTheEndOfTheStepDoesNotPay) {
