@@ -56,8 +56,8 @@ struct BalanceVerdict {
   int leader = -1;  // the rank that led at this check, -1: none (the next check's leader_last)
   int slowest = -1;  // the rank busiest over the span (-1: no span to measure)
   double lead = 0;   // its busy time over the ranks' mean, less 1
-  double loss =
-      0;  // s: its lead kept for the sub-steps left (0 below kLeadFraction or kMinBusySeconds)
+  // s: its lead kept for the sub-steps left (0 below kLeadFraction or kMinBusySeconds)
+  double loss = 0;
 };
 
 /// The span a balance check measures: the busy seconds of the last kSpanChecks check

@@ -21,7 +21,7 @@ TEST(StageTimes, SumToTheAdvanceTimeAndFollowTheStages) {
   // two stages' clock reads (this runs ~5 ms a try on a shared machine) can only lower it.
   double best_share = 0.0;
   for (int attempt = 0; attempt < 5 && best_share <= 0.95; ++attempt) {
-    m.reset_stage_times();  // the constructor's first remap counts too
+    m.reset_stage_times();  // this try's steps only (not the constructor's first remap)
     const auto t0 = std::chrono::steady_clock::now();
     for (int k = 0; k < 4; ++k) m.advance(3 * 3600.0);
     const double wall =
