@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -58,12 +57,12 @@ void print_balance_checks(const std::vector<BalanceCheck>& checks, long step) {
       busy += v;
     }
     const BalanceVerdict& v = c.verdict;
-    const double least = *std::min_element(c.busy.begin(), c.busy.end());
-    const char* what = c.rebalanced              ? "rebalance"
-                       : v.leader < 0            ? "balanced (lead under 3 %)"
-                       : c.substeps_left == 0    ? "kept (the coupling step ends here)"
-                       : least < kMinBusySeconds ? "kept (a rank was busy under 0.5 s in the span)"
-                                                 : "kept (the loss does not pay for a reopening)";
+    // (The rule prices a lead only once every rank was busy kMinBusySeconds in the span.)
+    const char* what = c.rebalanced           ? "rebalance"
+                       : v.leader < 0         ? "balanced (lead under 3 %)"
+                       : c.substeps_left == 0 ? "kept (the coupling step ends here)"
+                       : !(v.loss > 0)        ? "kept (a rank was busy under 0.5 s in the span)"
+                                              : "kept (the loss does not pay for a reopening)";
     std::printf(
         "floes: balance check, step %ld, sub-step %lld of the window (%d left): busy %s s over "
         "%lld sub-steps; rank %d %+.1f %%, loss %.3g s against a reopening of %.3g s: %s\n",

@@ -1038,7 +1038,7 @@ bool Model::rebalance_pays(int substeps_left) {
   const bool rebalance = rebalance_always_ || v.rebalance;
   if (record_checks_)
     checks_.push_back(
-        {time_, w.substeps, span_substeps, substeps_left, w.span_busy, open + close, v, rebalance});
+        {w.substeps, span_substeps, substeps_left, w.span_busy, open + close, v, rebalance});
   return rebalance;
 }
 

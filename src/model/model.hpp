@@ -70,7 +70,6 @@ struct StageTimes {
 /// when Model::set_record_balance_checks is on: what every rank measured and what the rule
 /// made of it. The same values on every rank.
 struct BalanceCheck {
-  double time = 0;           // s: model time at the start of the coupling step
   std::int64_t substep = 0;  // sub-steps of the window run at the check
   std::int64_t span = 0;     // sub-steps the span measured covers
   int substeps_left = 0;     // sub-steps left in the coupling step
