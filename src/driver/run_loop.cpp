@@ -57,12 +57,20 @@ void print_balance_checks(const std::vector<BalanceCheck>& checks, long step) {
       busy += v;
     }
     const BalanceVerdict& v = c.verdict;
-    // (The rule prices a lead only once every rank was busy kMinBusySeconds in the span.)
-    const char* what = c.rebalanced           ? "rebalance"
-                       : v.leader < 0         ? "balanced (lead under 3 %)"
-                       : c.substeps_left == 0 ? "kept (the coupling step ends here)"
-                       : !(v.loss > 0)        ? "kept (a rank was busy under 0.5 s in the span)"
-                                              : "kept (the loss does not pay for a reopening)";
+    // The words name the rule's own thresholds (parallel/decomposition.hpp): a lead is priced
+    // only above kLeadFraction, and once every rank was busy kMinBusySeconds in the span.
+    char what[96];
+    if (c.rebalanced)
+      std::snprintf(what, sizeof what, "rebalance");
+    else if (v.leader < 0)
+      std::snprintf(what, sizeof what, "balanced (lead under %g %%)", 100.0 * kLeadFraction);
+    else if (c.substeps_left == 0)
+      std::snprintf(what, sizeof what, "kept (the coupling step ends here)");
+    else if (!(v.loss > 0))
+      std::snprintf(what, sizeof what, "kept (a rank was busy under %g s in the span)",
+                    kMinBusySeconds);
+    else
+      std::snprintf(what, sizeof what, "kept (the loss does not pay for a reopening)");
     std::printf(
         "floes: balance check, step %ld, sub-step %lld of the window (%d left): busy %s s over "
         "%lld sub-steps; rank %d %+.1f %%, loss %.3g s against a reopening of %.3g s: %s\n",
