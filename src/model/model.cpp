@@ -261,7 +261,8 @@ Model::Model(const Config& cfg, Comm comm) : comm_(std::move(comm)), grid_(Grid:
       // The close's buffers, sized for a pack of every pair (the set-up's springs are all
       // zero, so this close packed next to nothing) and written once: the first close in the
       // run then fills pages already there, not ~40 MB of fresh ones at 1M elements with
-      // hooke (measured 0.10 s for the gather buffer alone on 2 ranks).
+      // hooke (measured 0.10 s for the gather buffer alone on 2 ranks). The gather buffer is
+      // on huge pages, where MPI's first transfer into it is fast too (comm.hpp).
       if (const std::size_t per_pair = contact_->pack_bytes_per_pair(); per_pair > 0) {
         const std::size_t headroom = 1 << 20;
         win_.pack_buf.resize(per_pair * win_.pairs.size() + headroom);
@@ -536,7 +537,7 @@ void Model::rebuild_neighbors() {
   const std::vector<std::size_t> block = block_offsets(elements_.size(), comm_.size());
   split.begin = block[comm_.rank()];
   split.end = block[comm_.rank() + 1];
-  split.concat = [this](const std::vector<char>& mine, std::vector<char>& all,
+  split.concat = [this](const std::vector<char>& mine, AlignedVector<char>& all,
                         std::vector<std::size_t>& counts) {
     comm_.allgatherv_into(mine.data(), mine.size(), all, counts);
   };

@@ -250,7 +250,10 @@ class Model {
     // two sets of send buffers, used in turn: an exchange's sends may complete one later
     std::vector<std::vector<double>> send_buf[2], recv_buf;
     int send_set = 0;
-    std::vector<char> pack_buf, gather_buf;  // the close's packed pair state, this rank's and all
+    // the close's packed pair state, this rank's and all (comm.hpp allgatherv_into: the
+    // gather's on huge pages)
+    std::vector<char> pack_buf;
+    AlignedVector<char> gather_buf;
     bool complete = false;  // every rank exchanges ghosts with every other
     // Measured balance (this rank's clocks; decisions use values gathered from every rank).
     double work_owned = 0;      // modelled work of the owned block

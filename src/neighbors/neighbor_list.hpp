@@ -24,6 +24,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/aligned_vector.hpp"
 #include "core/domain.hpp"
 #include "elements/element_store.hpp"
 #include "neighbors/pair_list.hpp"
@@ -42,7 +43,7 @@ struct NeighborParams {
 /// list of a serial build, bit for bit.
 struct PairSearchSplit {
   std::size_t begin = 0, end = 0;
-  std::function<void(const std::vector<char>& mine, std::vector<char>& all,
+  std::function<void(const std::vector<char>& mine, AlignedVector<char>& all,
                      std::vector<std::size_t>& counts)>
       concat;
 };
@@ -127,7 +128,9 @@ class NeighborList {
   double bound_ = 0.0;           // summed displacement bound since the last exact test, m
   std::size_t builds_ = 0;
   bool built_ = false;
-  std::vector<char> search_mine_, search_all_;  // a split search's pairs (kept: no new pages)
+  std::vector<char> search_mine_;
+  // a split search's pairs (kept: no new pages; the gathered ones on huge pages, comm.hpp)
+  AlignedVector<char> search_all_;
 };
 
 /// All pairs within r_i + r_j + skin by an O(N^2) search, as (lower id, higher id) sorted;

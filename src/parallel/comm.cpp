@@ -25,7 +25,8 @@ int checked_int(std::size_t n, const char* what) {
 }
 
 // allgatherv_into on one process: its own bytes.
-void gather_own_bytes(const void* data, std::size_t bytes, std::vector<char>& buf,
+template <class Buffer>
+void gather_own_bytes(const void* data, std::size_t bytes, Buffer& buf,
                       std::vector<std::size_t>& counts) {
   if (buf.size() < bytes) buf.resize(bytes);
   if (bytes) std::memcpy(buf.data(), data, bytes);
@@ -206,8 +207,9 @@ void Comm::allgather_blocks(const std::vector<double*>& arrays,
   }
 }
 
-void Comm::allgatherv_into(const void* data, std::size_t bytes, std::vector<char>& buf,
-                           std::vector<std::size_t>& counts) const {
+template <class Buffer>
+void Comm::gather_into(const void* data, std::size_t bytes, Buffer& buf,
+                       std::vector<std::size_t>& counts) const {
   if (!impl_) return gather_own_bytes(data, bytes, buf, counts);
   const int nb = checked_int(bytes, "gather");
   std::vector<int> all(size_), displs(size_);
@@ -360,8 +362,9 @@ void Comm::sum(std::int64_t*, std::size_t) const {}
 void Comm::allgather_blocks(double*, const std::vector<std::size_t>&) const {}
 void Comm::allgather_blocks(const std::vector<double*>&, const std::vector<std::size_t>&) const {}
 
-void Comm::allgatherv_into(const void* data, std::size_t bytes, std::vector<char>& buf,
-                           std::vector<std::size_t>& counts) const {
+template <class Buffer>
+void Comm::gather_into(const void* data, std::size_t bytes, Buffer& buf,
+                       std::vector<std::size_t>& counts) const {
   gather_own_bytes(data, bytes, buf, counts);
   (void)checked_int;
 }
@@ -389,6 +392,16 @@ void Comm::alltoallv_bytes(const std::vector<std::vector<char>>& send,
 void Comm::broadcast_bytes(std::vector<char>&, int) const {}
 
 #endif
+
+void Comm::allgatherv_into(const void* data, std::size_t bytes, std::vector<char>& buf,
+                           std::vector<std::size_t>& counts) const {
+  gather_into(data, bytes, buf, counts);
+}
+
+void Comm::allgatherv_into(const void* data, std::size_t bytes, AlignedVector<char>& buf,
+                           std::vector<std::size_t>& counts) const {
+  gather_into(data, bytes, buf, counts);
+}
 
 void Comm::allgatherv_bytes(const void* data, std::size_t bytes, std::vector<char>& out,
                             std::vector<std::size_t>& counts) const {

@@ -16,6 +16,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "core/aligned_vector.hpp"
+
 namespace floes {
 
 /// Initialises MPI for the life of the process part that runs floes (main): MPI_Init_thread
@@ -131,7 +133,16 @@ class Comm {
   /// Every rank's bytes, concatenated in rank order into the front of buf (which grows when
   /// it must and never shrinks: a buffer kept between calls is not faulted in again), with
   /// counts[r] = rank r's bytes.
+  ///
+  /// Large gathers kept between calls (a window's close, a shared pair search) receive into
+  /// an AlignedVector, whose blocks of 4 MiB and more lie on huge pages. Open MPI's
+  /// single-copy transfer (CMA) is slow the first time it writes into 4 KiB pages, even ones
+  /// already written by their owner: 0.055 s for a first gather of 30 MB from each of 2 ranks
+  /// into such a buffer, 0.007-0.01 s for later ones and for a first one into huge pages
+  /// (docs/results/mpi.md, "Receive buffers on huge pages").
   void allgatherv_into(const void* data, std::size_t bytes, std::vector<char>& buf,
+                       std::vector<std::size_t>& counts) const;
+  void allgatherv_into(const void* data, std::size_t bytes, AlignedVector<char>& buf,
                        std::vector<std::size_t>& counts) const;
 
   /// Root's v (length and values) on every rank.
@@ -148,6 +159,9 @@ class Comm {
 
  private:
   struct Impl;
+  template <class Buffer>
+  void gather_into(const void* data, std::size_t bytes, Buffer& buf,
+                   std::vector<std::size_t>& counts) const;
   void allgatherv_bytes(const void* data, std::size_t bytes, std::vector<char>& out,
                         std::vector<std::size_t>& counts) const;
   void alltoallv_bytes(const std::vector<std::vector<char>>& send,

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <numeric>
@@ -68,6 +69,44 @@ TEST(Comm, AllgathervConcatenatesInRankOrder) {
   for (int r = 0; r < c.size(); ++r) EXPECT_EQ(counts[r], static_cast<std::size_t>(r + 1));
 }
 
+// The byte gather into a buffer kept between calls: both buffer kinds get every rank's bytes
+// in rank order; the buffer grows and never shrinks; a large AlignedVector buffer (the window
+// close's, the shared pair search's) starts on a 2 MiB page, where the kernel can back it with
+// huge pages for the single-copy transfer (comm.hpp).
+TEST(Comm, AllgathervIntoKeepsItsBufferInBothKinds) {
+  const Comm c = Comm::world();
+  const std::size_t big = (std::size_t{5} << 20) / static_cast<std::size_t>(c.size()) + 3;
+  std::vector<char> mine(big + static_cast<std::size_t>(c.rank()));
+  for (std::size_t k = 0; k < mine.size(); ++k)
+    mine[k] = static_cast<char>((k * 31 + static_cast<std::size_t>(c.rank()) * 7) % 251);
+  std::vector<char> want;
+  for (int r = 0; r < c.size(); ++r)
+    for (std::size_t k = 0; k < big + static_cast<std::size_t>(r); ++k)
+      want.push_back(static_cast<char>((k * 31 + static_cast<std::size_t>(r) * 7) % 251));
+  std::vector<std::size_t> counts_plain, counts_aligned;
+  std::vector<char> plain;
+  AlignedVector<char> aligned;
+  c.allgatherv_into(mine.data(), mine.size(), plain, counts_plain);
+  c.allgatherv_into(mine.data(), mine.size(), aligned, counts_aligned);
+  ASSERT_EQ(plain.size(), want.size());
+  ASSERT_EQ(aligned.size(), want.size());
+  EXPECT_TRUE(std::equal(want.begin(), want.end(), plain.begin()));
+  EXPECT_TRUE(std::equal(want.begin(), want.end(), aligned.begin()));
+  EXPECT_EQ(counts_plain, counts_aligned);
+  for (int r = 0; r < c.size(); ++r)
+    EXPECT_EQ(counts_aligned[r], big + static_cast<std::size_t>(r));
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(aligned.data()) % kHugePage, 0u);
+  // A smaller gather: its bytes at the front, the buffer (and its storage) kept.
+  const char* storage = aligned.data();
+  const char one = static_cast<char>('a' + c.rank());
+  c.allgatherv_into(&one, 1, aligned, counts_aligned);
+  EXPECT_EQ(aligned.size(), want.size());
+  EXPECT_EQ(aligned.data(), storage);
+  for (int r = 0; r < c.size(); ++r) {
+    EXPECT_EQ(counts_aligned[r], 1u);
+    EXPECT_EQ(aligned[static_cast<std::size_t>(r)], static_cast<char>('a' + r));
+  }
+}
 TEST(Comm, AlltoallvDeliversEachBuffer) {
   const Comm c = Comm::world();
   std::vector<std::vector<double>> send(c.size());

@@ -271,7 +271,7 @@ TEST(NeighborSplit, SharedSearchGivesTheSerialList) {
       const std::vector<std::size_t> block = block_offsets(n, world.size());
       split.begin = block[world.rank()];
       split.end = block[world.rank() + 1];
-      split.concat = [&world](const std::vector<char>& mine, std::vector<char>& all,
+      split.concat = [&world](const std::vector<char>& mine, AlignedVector<char>& all,
                               std::vector<std::size_t>& counts) {
         world.allgatherv_into(mine.data(), mine.size(), all, counts);
       };
