@@ -107,6 +107,7 @@ TEST(Comm, AllgathervIntoKeepsItsBufferInBothKinds) {
     EXPECT_EQ(aligned[static_cast<std::size_t>(r)], static_cast<char>('a' + r));
   }
 }
+
 TEST(Comm, AlltoallvDeliversEachBuffer) {
   const Comm c = Comm::world();
   std::vector<std::vector<double>> send(c.size());
